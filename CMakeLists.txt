@@ -1,0 +1,102 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+# C as well as CXX: PCL's io component pulls VTK, whose MPI target needs MPI::MPI_C.
+project(pcl_ufm VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # CGAL in a Debug build is slow and full of assertions.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(BUILD_SHARED_LIBS "Build pcl_ufm as a shared library" ON)
+option(PCL_UFM_BUILD_SAMPLES "Build the sample executables" ON)
+option(PCL_UFM_BUILD_TESTS "Build the unit tests" ON)
+
+include(GNUInstallDirs)
+
+# The library itself needs only PCL's common, search and kdtree modules (the surface
+# base class is header-only); the samples need io as well.
+set(PCL_UFM_PCL_COMPONENTS common search kdtree)
+if(PCL_UFM_BUILD_SAMPLES OR PCL_UFM_BUILD_TESTS)
+  find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree io)
+else()
+  find_package(PCL 1.10 REQUIRED COMPONENTS ${PCL_UFM_PCL_COMPONENTS})
+endif()
+find_package(CGAL REQUIRED)
+find_package(OpenMP)
+
+set(PCL_UFM_WARNINGS -Wall -Wextra)
+
+# --- the algorithm: plain arrays in, triangles out; CGAL stays in here -----------------
+add_library(pcl_ufm_core OBJECT
+  src/usable_points.cpp
+  src/delaunay_backend.cpp
+  src/triangle_table.cpp
+  src/umbrella_builder.cpp
+  src/matching_indices.cpp
+  src/umbrella_matching.cpp
+  src/orientation.cpp
+  src/hole_closing.cpp
+  src/reconstruct_surface.cpp
+  src/mesh_topology.cpp)
+target_include_directories(pcl_ufm_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(pcl_ufm_core PRIVATE ${PCL_UFM_WARNINGS})
+target_compile_definitions(pcl_ufm_core PRIVATE PCL_UFM_BUILDING_LIBRARY)
+target_link_libraries(pcl_ufm_core PRIVATE CGAL::CGAL)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_ufm_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
+
+# --- the PCL adapter: pcl::UmbrellaFacetMatching<PointT> --------------------------------
+add_library(pcl_ufm src/umbrella_facet_matching.cpp $<TARGET_OBJECTS:pcl_ufm_core>)
+add_library(pcl_ufm::pcl_ufm ALIAS pcl_ufm)
+target_include_directories(pcl_ufm PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(pcl_ufm PRIVATE ${PCL_UFM_WARNINGS})
+target_compile_definitions(pcl_ufm PRIVATE PCL_UFM_BUILDING_LIBRARY)
+target_link_libraries(pcl_ufm PUBLIC pcl_common pcl_search pcl_kdtree)
+target_link_libraries(pcl_ufm PRIVATE CGAL::CGAL)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_ufm PRIVATE OpenMP::OpenMP_CXX)
+endif()
+set_target_properties(pcl_ufm PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+if(PCL_UFM_BUILD_SAMPLES OR PCL_UFM_BUILD_TESTS)
+  add_subdirectory(samples)
+endif()
+
+if(PCL_UFM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# --- install and package config -------------------------------------------------------
+include(CMakePackageConfigHelpers)
+set(PCL_UFM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_ufm)
+install(TARGETS pcl_ufm EXPORT pcl_ufmTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/pcl_ufm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT pcl_ufmTargets NAMESPACE pcl_ufm:: DESTINATION ${PCL_UFM_CMAKE_DIR})
+configure_package_config_file(cmake/pcl_ufmConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_ufmConfig.cmake
+  INSTALL_DESTINATION ${PCL_UFM_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_ufmConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_ufmConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_ufmConfigVersion.cmake
+  DESTINATION ${PCL_UFM_CMAKE_DIR})
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_ufm)

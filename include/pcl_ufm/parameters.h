@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+namespace pcl_ufm {
+
+/** Which Delaunay triangles at a point the initial umbrella is carved from
+ * (../ALGORITHM.md section 4; the paper's "reduced triangle set"). */
+enum class InitialCandidates {
+  /** Gabriel triangles at the point; all its Delaunay triangles where no umbrella
+   * comes out of them (the paper's fallback). */
+  gabriel_with_fallback,
+  /** All Delaunay triangles at the point. */
+  all_delaunay
+};
+
+/** How the umbrellas of unmatched points are rebuilt in one iteration. */
+enum class Schedule {
+  /** All from one snapshot of the matching indices, as in the paper (Jacobi). */
+  jacobi,
+  /** In classes of points that are not Delaunay neighbours (a greedy colouring in point
+   * order), each class seeing the indices the classes before it left (Gauss-Seidel).
+   * Two neighbours then never give way to each other at the same time. */
+  coloured
+};
+
+/** Tuning of the umbrella matching. Every field has a usable default; none depends on
+ * the scale of the cloud. */
+struct Parameters {
+  /** Cap on matching iterations after the initial umbrellas. Range >= 0 (0: initial
+   * umbrellas only). Default 100. */
+  int maximum_iterations = 100;
+
+  /** Candidate set of the initial umbrella. Default gabriel_with_fallback. */
+  InitialCandidates initial_candidates = InitialCandidates::gabriel_with_fallback;
+
+  /** Iteration schedule. Default coloured. */
+  Schedule schedule = Schedule::coloured;
+
+  /** Level 2 of the removal queue. false: the paper's order, the triangles a point did
+   * not pick are removed first (it keeps its own picks). true: at equal absolute index
+   * a point removes its own picks first, so it gives way to its neighbours.
+   * Default true. */
+  bool yield_to_neighbours = true;
+
+  /** Close what the matching left open: each cluster of points whose triangles are not
+   * one closed disc is re-triangulated with Delaunay triangles as a small exact problem
+   * (grown ring by ring where it has no solution), so that the mesh is watertight.
+   * false: stop where the matching stops, as the paper does. Default true. */
+  bool close_holes = true;
+
+  /** Worker threads for the per-point work; 0 picks the machine's core count. The mesh
+   * does not depend on it. Default 0. */
+  unsigned int number_of_threads = 0;
+};
+
+} // namespace pcl_ufm

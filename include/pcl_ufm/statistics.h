@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <pcl_ufm/export.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** Why a reconstruction produced no mesh. */
+enum class Failure {
+  none,                ///< the run produced a mesh
+  no_input,            ///< no cloud was given
+  invalid_indices,     ///< an index of setIndices is out of range
+  too_few_points,      ///< fewer than 4 usable (finite, distinct) points
+  degenerate_input,    ///< all usable points coplanar or collinear (Delaunay dimension < 3)
+  out_of_memory,       ///< an allocation failed
+  internal_error       ///< a CGAL or library exception; message says which
+};
+
+/** Why the matching iteration stopped. */
+enum class StopReason {
+  not_run,          ///< the iteration never started (failure before it)
+  all_matched,      ///< every usable point has a fully matched umbrella
+  no_change,        ///< no umbrella changed in the last iteration (fixed point)
+  no_progress,      ///< matched points did not grow for 5 iterations (oscillation)
+  iteration_cap     ///< Parameters::maximum_iterations reached
+};
+
+/** Wall-clock seconds spent in each stage of one reconstruction. */
+struct StageTimes {
+  double preparation = 0.0;       ///< finite check, duplicate merging, coordinate copy
+  double delaunay = 0.0;          ///< CGAL 3D Delaunay construction
+  double extraction = 0.0;        ///< triangles, Gabriel tests, adjacency tables
+  double initial_umbrellas = 0.0; ///< first umbrella at every point
+  double iterations = 0.0;        ///< the matching loop
+  double closing = 0.0;           ///< closing what the matching left open
+  double output = 0.0;            ///< orientation and index mapping
+  double total = 0.0;             ///< all of the above, end to end
+};
+
+/** What one reconstruction did. Counts of points refer to the input cloud (or to the
+ * indices given with setIndices). */
+struct ReconstructionStatistics {
+  Failure failure = Failure::none;
+  std::string failure_message;    ///< human-readable reason, empty on success
+
+  std::size_t input_points = 0;   ///< points considered (cloud size or index count)
+  std::size_t skipped_points = 0; ///< non-finite points (NaN or inf), not used
+  std::size_t merged_points = 0;  ///< exact duplicates merged into their lowest index
+  std::size_t usable_points = 0;  ///< finite and distinct: input - skipped - merged
+
+  std::size_t delaunay_triangles = 0; ///< finite faces of the 3D Delaunay triangulation
+  std::size_t gabriel_triangles = 0;  ///< of them, Gabriel faces
+  std::size_t initial_fallback_points = 0; ///< points whose initial umbrella needed all
+                                           ///< Delaunay triangles
+  std::size_t umbrella_less_points = 0;    ///< points where no umbrella could be built
+
+  std::size_t matched_points = 0;   ///< usable points with a fully matched umbrella
+  std::size_t unmatched_points = 0; ///< usable - matched
+  double matching_percentage = 0.0; ///< 100 * matched / usable (the paper's figure)
+
+  int iterations = 0;               ///< matching iterations run after the initial step
+  StopReason stop_reason = StopReason::not_run;
+  /** matched points after the initial umbrellas (entry 0) and after each iteration */
+  std::vector<std::size_t> matched_per_iteration;
+  std::size_t rebuilt_umbrellas = 0; ///< umbrella rebuilds over all iterations
+
+  // Closing (Parameters::close_holes).
+  std::size_t closing_regions = 0;   ///< clusters of points that were not a closed disc
+  std::size_t closed_regions = 0;    ///< of them, closed
+  std::size_t unclosed_regions = 0;  ///< of them, left open (no solution within limits)
+  std::size_t largest_closing_region = 0; ///< points in the largest region tried
+  std::size_t closing_added_triangles = 0;
+  std::size_t closing_removed_triangles = 0;
+  std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing
+  /** Usable points whose output triangles are not one closed disc (a hole's rim, a
+   * pinch, or no triangle): 0 means the mesh is closed and manifold at every point. */
+  std::size_t unclosed_points = 0;
+
+  std::size_t triangles = 0;          ///< triangles in the output mesh
+  std::size_t connected_components = 0; ///< edge-connected components of the output
+  std::size_t orientation_conflicts = 0; ///< edges whose two triangles could not be
+                                         ///< oriented consistently (non-orientable part)
+
+  StageTimes seconds;
+
+  bool
+  failed() const
+  {
+    return failure != Failure::none;
+  }
+};
+
+/** Short lower-case name of a failure or stop reason, for reports. */
+PCL_UFM_EXPORT const char*
+toString(Failure failure);
+PCL_UFM_EXPORT const char*
+toString(StopReason reason);
+
+} // namespace pcl_ufm

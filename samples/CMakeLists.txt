@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Support shared by the samples and the tests: point and mesh files, synthetic shapes.
+add_library(pcl_ufm_sample_support STATIC
+  support/point_cloud_io.cpp
+  support/ply_reader.cpp
+  support/mesh_io.cpp
+  support/synthetic_shapes.cpp)
+target_include_directories(pcl_ufm_sample_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(pcl_ufm_sample_support PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(pcl_ufm_sample_support PUBLIC pcl_ufm pcl_io)
+
+add_executable(ufm_reconstruct ufm_reconstruct.cpp)
+target_compile_options(ufm_reconstruct PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_reconstruct PRIVATE pcl_ufm pcl_ufm_sample_support)
+
+add_executable(ufm_generate_cloud ufm_generate_cloud.cpp)
+target_compile_options(ufm_generate_cloud PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_generate_cloud PRIVATE pcl_ufm_sample_support)
+
+install(TARGETS ufm_reconstruct ufm_generate_cloud RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed tools find the installed library next to them.
+set_target_properties(ufm_reconstruct ufm_generate_cloud PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

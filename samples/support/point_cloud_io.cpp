@@ -1,0 +1,518 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "support/point_cloud_io.h"
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/PCLPointCloud2.h>
+
+#include "support/ply_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace pcl_ufm {
+namespace samples {
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+void
+fillCloud(const detail::MeshData& data,
+          pcl::PointCloud<pcl::PointNormal>& cloud,
+          bool& has_normals)
+{
+  cloud.clear();
+  cloud.resize(data.positions.size());
+  const bool normals_read = data.normals.size() == data.positions.size();
+  bool dense = true;
+  for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    pcl::PointNormal& point = cloud[i];
+    point.x = data.positions[i][0];
+    point.y = data.positions[i][1];
+    point.z = data.positions[i][2];
+    point.normal_x = normals_read ? data.normals[i][0] : kNaN;
+    point.normal_y = normals_read ? data.normals[i][1] : kNaN;
+    point.normal_z = normals_read ? data.normals[i][2] : kNaN;
+    point.curvature = 0.0f;
+    dense = dense && std::isfinite(point.x) && std::isfinite(point.y) &&
+            std::isfinite(point.z);
+  }
+  cloud.width = static_cast<std::uint32_t>(cloud.size());
+  cloud.height = 1;
+  cloud.is_dense = dense;
+  has_normals = data.has_normals;
+}
+
+bool
+loadPly(const std::string& path,
+        pcl::PointCloud<pcl::PointNormal>& cloud,
+        bool& has_normals,
+        std::string& problem)
+{
+  std::string contents;
+  detail::MeshData data;
+  if (!detail::readFileContents(path, contents, problem) ||
+      !detail::readPly(contents, false, data, problem))
+    return false;
+  fillCloud(data, cloud, has_normals);
+  return true;
+}
+
+/** `x y z [nx ny nz]` per line; '#' starts a comment. */
+bool
+loadXyz(const std::string& path,
+        pcl::PointCloud<pcl::PointNormal>& cloud,
+        bool& has_normals,
+        std::string& problem)
+{
+  std::string contents;
+  if (!detail::readFileContents(path, contents, problem))
+    return false;
+  detail::MeshData data;
+  // Bounded by the data: at most one point per line.
+  const auto line_count = std::count(contents.begin(), contents.end(), '\n') + 1;
+  data.positions.reserve(static_cast<std::size_t>(line_count));
+  data.normals.reserve(static_cast<std::size_t>(line_count));
+  bool every_point_has_normal = true;
+  detail::LineCursor lines(contents);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  while (lines.next(line)) {
+    detail::splitWhitespace(line, tokens);
+    detail::dropComment(tokens);
+    if (tokens.empty())
+      continue;
+    const std::string where = "line " + std::to_string(lines.lineNumber()) + ": ";
+    double values[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      double value = 0.0;
+      if (!detail::parseReal(tokens[i], value)) {
+        problem = where + detail::quoted(tokens[i]) + " is not a number";
+        return false;
+      }
+      if (i < 6)
+        values[i] = value;
+    }
+    if (tokens.size() != 3 && tokens.size() != 6) {
+      problem = where + "expected 3 numbers (x y z) or 6 (x y z nx ny nz), found " +
+                std::to_string(tokens.size());
+      return false;
+    }
+    data.positions.push_back({static_cast<float>(values[0]),
+                              static_cast<float>(values[1]),
+                              static_cast<float>(values[2])});
+    const bool with_normal = tokens.size() == 6;
+    data.normals.push_back({with_normal ? static_cast<float>(values[3]) : kNaN,
+                            with_normal ? static_cast<float>(values[4]) : kNaN,
+                            with_normal ? static_cast<float>(values[5]) : kNaN});
+    every_point_has_normal = every_point_has_normal && with_normal &&
+                             std::isfinite(data.normals.back()[0]) &&
+                             std::isfinite(data.normals.back()[1]) &&
+                             std::isfinite(data.normals.back()[2]);
+  }
+  if (data.positions.empty()) {
+    problem = "the file contains no points";
+    return false;
+  }
+  data.has_normals = every_point_has_normal;
+  fillCloud(data, cloud, has_normals);
+  return true;
+}
+
+const pcl::PCLPointField*
+findField(const pcl::PCLPointCloud2& blob, const char* name, const char* other_name)
+{
+  for (const pcl::PCLPointField& field : blob.fields)
+    if (field.name == name || field.name == other_name)
+      return &field;
+  return nullptr;
+}
+
+bool
+checkField(const pcl::PCLPointField& field,
+           const pcl::PCLPointCloud2& blob,
+           std::string& problem)
+{
+  const std::size_t size = field.datatype == pcl::PCLPointField::FLOAT32   ? 4
+                           : field.datatype == pcl::PCLPointField::FLOAT64 ? 8
+                                                                           : 0;
+  if (size == 0) {
+    problem = "field '" + field.name + "' is neither float32 nor float64";
+    return false;
+  }
+  if (field.count != 1) {
+    problem = "field '" + field.name + "' has " + std::to_string(field.count) +
+              " values per point (1 expected)";
+    return false;
+  }
+  if (static_cast<std::size_t>(field.offset) + size > blob.point_step) {
+    problem = "field '" + field.name + "' lies outside the point record";
+    return false;
+  }
+  return true;
+}
+
+double
+readField(const std::uint8_t* point, const pcl::PCLPointField& field)
+{
+  if (field.datatype == pcl::PCLPointField::FLOAT32) {
+    float value = 0.0f;
+    std::memcpy(&value, point + field.offset, sizeof(value));
+    return value;
+  }
+  double value = 0.0;
+  std::memcpy(&value, point + field.offset, sizeof(value));
+  return value;
+}
+
+std::uint32_t
+littleEndianWord(const char* bytes)
+{
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes);
+  return static_cast<std::uint32_t>(b[0]) | (static_cast<std::uint32_t>(b[1]) << 8) |
+         (static_cast<std::uint32_t>(b[2]) << 16) |
+         (static_cast<std::uint32_t>(b[3]) << 24);
+}
+
+/** Checks a PCD header and that its data can be there, before PCL's reader sees the
+ * file: PCL 1.13 crashes on some malformed headers (an unknown keyword, a missing
+ * FIELDS line) and allocates whatever POINTS declares. */
+bool
+checkPcdFile(std::string_view contents,
+             std::uint64_t& point_count,
+             std::string& problem)
+{
+  detail::LineCursor lines(contents);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  std::vector<std::int64_t> sizes, counts;
+  std::size_t field_count = 0, type_count = 0;
+  std::int64_t width = -1, height = 1, points = -1;
+  std::string data_kind;
+  bool types_valid = true;
+  while (data_kind.empty() && lines.next(line)) {
+    detail::splitWhitespace(line, tokens);
+    if (tokens.empty() || tokens[0][0] == '#')
+      continue;
+    const std::string where =
+        "PCD header line " + std::to_string(lines.lineNumber()) + ": ";
+    const std::string_view keyword = tokens[0];
+    const auto integers = [&](std::vector<std::int64_t>& values) {
+      values.clear();
+      for (std::size_t i = 1; i < tokens.size(); ++i) {
+        std::int64_t value = 0;
+        if (!detail::parseInteger(tokens[i], value) || value < 0)
+          return false;
+        values.push_back(value);
+      }
+      return !values.empty();
+    };
+    std::vector<std::int64_t> values;
+    bool ok = true;
+    if (keyword == "VERSION")
+      ok = tokens.size() == 2;
+    else if (keyword == "FIELDS" || keyword == "COLUMNS")
+      ok = (field_count = tokens.size() - 1) > 0;
+    else if (keyword == "SIZE") {
+      ok = integers(sizes);
+      for (const std::int64_t size : sizes)
+        ok = ok && (size == 1 || size == 2 || size == 4 || size == 8);
+    }
+    else if (keyword == "TYPE") {
+      type_count = tokens.size() - 1;
+      for (std::size_t i = 1; i < tokens.size(); ++i)
+        types_valid =
+            types_valid && (tokens[i] == "I" || tokens[i] == "U" || tokens[i] == "F");
+      ok = type_count > 0 && types_valid;
+    }
+    else if (keyword == "COUNT") {
+      ok = integers(counts);
+      for (const std::int64_t count : counts)
+        ok = ok && count > 0;
+    }
+    else if (keyword == "WIDTH" || keyword == "HEIGHT" || keyword == "POINTS") {
+      ok = integers(values) && values.size() == 1;
+      if (ok)
+        (keyword == "WIDTH"    ? width
+         : keyword == "HEIGHT" ? height
+                               : points) = values[0];
+    }
+    else if (keyword == "VIEWPOINT") {
+      double ignored = 0.0;
+      ok = tokens.size() == 8;
+      for (std::size_t i = 1; ok && i < tokens.size(); ++i)
+        ok = detail::parseReal(tokens[i], ignored);
+    }
+    else if (keyword == "DATA") {
+      ok = tokens.size() == 2 && (tokens[1] == "ascii" || tokens[1] == "binary" ||
+                                  tokens[1] == "binary_compressed");
+      if (ok)
+        data_kind = std::string(tokens[1]);
+    }
+    else {
+      problem = where + "unknown keyword " + detail::quoted(keyword) +
+                " (not a valid PCD header)";
+      return false;
+    }
+    if (!ok) {
+      problem = where + "malformed " + std::string(keyword) + " line";
+      return false;
+    }
+  }
+  if (data_kind.empty() || field_count == 0 || width < 0 || points < 0) {
+    problem = "the PCD header lacks a FIELDS, WIDTH, POINTS or DATA line";
+    return false;
+  }
+  if (counts.empty())
+    counts.assign(field_count, 1);
+  if (sizes.size() != field_count || type_count != field_count ||
+      counts.size() != field_count) {
+    problem = "the PCD header's FIELDS, SIZE, TYPE and COUNT lines differ in length";
+    return false;
+  }
+  constexpr std::int64_t kLimit = std::int64_t{1} << 40;
+  if (width > kLimit || height > kLimit || width * height != points) {
+    problem = "the PCD header's POINTS is not WIDTH x HEIGHT";
+    return false;
+  }
+  std::uint64_t point_bytes = 0, values_per_point = 0;
+  for (std::size_t i = 0; i < field_count; ++i) {
+    if (counts[i] > (1 << 20)) {
+      problem = "a PCD field COUNT is implausibly large";
+      return false;
+    }
+    point_bytes += static_cast<std::uint64_t>(sizes[i] * counts[i]);
+    values_per_point += static_cast<std::uint64_t>(counts[i]);
+  }
+  const std::uint64_t remaining = lines.remainingBytes();
+  const auto declared = static_cast<std::uint64_t>(points);
+  const std::string too_small = "the PCD header declares " + std::to_string(points) +
+                                " points but only " + std::to_string(remaining) +
+                                " bytes of data follow (truncated or corrupt file)";
+  if (data_kind == "binary" && declared > remaining / point_bytes) {
+    problem = too_small;
+    return false;
+  }
+  // An ascii value takes at least 2 bytes (a digit and a separator).
+  if (data_kind == "ascii" && declared > (remaining + 1) / (2 * values_per_point)) {
+    problem = too_small;
+    return false;
+  }
+  if (data_kind == "binary_compressed") {
+    const char* data = contents.data() + (contents.size() - remaining);
+    if (remaining < 8) {
+      problem = too_small;
+      return false;
+    }
+    const std::uint64_t compressed = littleEndianWord(data);
+    const std::uint64_t uncompressed = littleEndianWord(data + 4);
+    // LZF expands at most about 90 times (a 3-byte reference copies 264 bytes).
+    if (compressed + 8 > remaining || uncompressed != declared * point_bytes ||
+        uncompressed > 90 * compressed + 1024) {
+      problem = "the compressed PCD data sizes do not match the header or the file "
+                "(truncated or corrupt file)";
+      return false;
+    }
+  }
+  point_count = declared;
+  return true;
+}
+
+/** PCL's PCD reader, then our own field conversion: it takes float64 as well as
+ * float32 x, y, z and normals, where pcl::fromPCLPointCloud2 needs exact types. */
+bool
+loadPcd(const std::string& path,
+        pcl::PointCloud<pcl::PointNormal>& cloud,
+        bool& has_normals,
+        std::string& problem)
+{
+  std::uint64_t declared_points = 0;
+  {
+    std::string contents;
+    if (!detail::readFileContents(path, contents, problem) ||
+        !checkPcdFile(contents, declared_points, problem))
+      return false;
+  }
+  pcl::PCLPointCloud2 blob;
+  int result = -1;
+  try {
+    result = pcl::io::loadPCDFile(path, blob);
+  }
+  catch (const std::exception& exception) {
+    problem = std::string("PCL's PCD reader failed: ") + exception.what();
+    return false;
+  }
+  if (result < 0) {
+    problem = "PCL's PCD reader failed (malformed or unsupported PCD file)";
+    return false;
+  }
+  const pcl::PCLPointField* position[3] = {
+      findField(blob, "x", "x"), findField(blob, "y", "y"), findField(blob, "z", "z")};
+  const pcl::PCLPointField* normal[3] = {findField(blob, "normal_x", "nx"),
+                                         findField(blob, "normal_y", "ny"),
+                                         findField(blob, "normal_z", "nz")};
+  for (const pcl::PCLPointField* field : position)
+    if (!field) {
+      problem = "the PCD file has no x, y, z fields";
+      return false;
+    }
+  for (const pcl::PCLPointField* field : position)
+    if (!checkField(*field, blob, problem))
+      return false;
+  const bool with_normals = normal[0] && normal[1] && normal[2];
+  if (with_normals)
+    for (const pcl::PCLPointField* field : normal)
+      if (!checkField(*field, blob, problem))
+        return false;
+  const std::uint64_t width = blob.width, height = blob.height;
+  if (width == 0 || height == 0) {
+    problem = "the file contains no points";
+    return false;
+  }
+  // PCL only warns when ascii data holds fewer points than declared.
+  if (width * height != declared_points) {
+    problem = "PCL's PCD reader got " + std::to_string(width * height) + " of the " +
+              std::to_string(declared_points) +
+              " points the header declares (truncated or malformed data)";
+    return false;
+  }
+  if (static_cast<std::uint64_t>(blob.row_step) < width * blob.point_step ||
+      (height - 1) * blob.row_step + width * blob.point_step > blob.data.size()) {
+    problem = "the point data is smaller than width x height points";
+    return false;
+  }
+  detail::MeshData data;
+  data.positions.reserve(static_cast<std::size_t>(width * height));
+  if (with_normals)
+    data.normals.reserve(static_cast<std::size_t>(width * height));
+  bool normals_finite = true;
+  for (std::uint64_t row = 0; row < height; ++row)
+    for (std::uint64_t column = 0; column < width; ++column) {
+      const std::uint8_t* point =
+          blob.data.data() + row * blob.row_step + column * blob.point_step;
+      data.positions.push_back({static_cast<float>(readField(point, *position[0])),
+                                static_cast<float>(readField(point, *position[1])),
+                                static_cast<float>(readField(point, *position[2]))});
+      if (with_normals) {
+        const detail::Vector3f value = {
+            static_cast<float>(readField(point, *normal[0])),
+            static_cast<float>(readField(point, *normal[1])),
+            static_cast<float>(readField(point, *normal[2]))};
+        normals_finite = normals_finite && std::isfinite(value[0]) &&
+                         std::isfinite(value[1]) && std::isfinite(value[2]);
+        data.normals.push_back(value);
+      }
+    }
+  data.has_normals = with_normals && normals_finite;
+  fillCloud(data, cloud, has_normals);
+  // Keep an organized cloud organized.
+  cloud.width = blob.width;
+  cloud.height = blob.height;
+  return true;
+}
+
+} // namespace
+
+std::string
+fileExtension(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  });
+  return extension;
+}
+
+bool
+loadPointCloud(const std::string& path,
+               pcl::PointCloud<pcl::PointNormal>& cloud,
+               bool& has_normals,
+               std::string& error)
+{
+  const std::string extension = fileExtension(path);
+  pcl::PointCloud<pcl::PointNormal> loaded;
+  bool loaded_has_normals = false;
+  std::string problem;
+  bool ok = false;
+  if (extension == ".pcd")
+    ok = loadPcd(path, loaded, loaded_has_normals, problem);
+  else if (extension == ".ply")
+    ok = loadPly(path, loaded, loaded_has_normals, problem);
+  else if (extension == ".xyz" || extension == ".txt")
+    ok = loadXyz(path, loaded, loaded_has_normals, problem);
+  else
+    problem = "unknown point cloud extension '" + extension +
+              "' (use .pcd, .ply, .xyz or .txt)";
+  if (ok && loaded.empty()) {
+    problem = "the file contains no points";
+    ok = false;
+  }
+  if (!ok) {
+    error = path + ": " + problem;
+    return false;
+  }
+  cloud.swap(loaded);
+  has_normals = loaded_has_normals;
+  return true;
+}
+
+bool
+savePointCloudXYZ(const std::string& path,
+                  const pcl::PointCloud<pcl::PointNormal>& cloud,
+                  bool with_normals,
+                  std::string& error)
+{
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    error = path + ": cannot open the file for writing: " + std::strerror(errno);
+    return false;
+  }
+  // Lines are formatted into a buffer written in large pieces.
+  std::string buffer;
+  constexpr std::size_t kFlushSize = 1 << 20;
+  char line[256];
+  for (const pcl::PointNormal& point : cloud) {
+    const int length =
+        with_normals
+            ? std::snprintf(line,
+                            sizeof(line),
+                            "%.9g %.9g %.9g %.9g %.9g %.9g\n",
+                            point.x,
+                            point.y,
+                            point.z,
+                            point.normal_x,
+                            point.normal_y,
+                            point.normal_z)
+            : std::snprintf(
+                  line, sizeof(line), "%.9g %.9g %.9g\n", point.x, point.y, point.z);
+    buffer.append(line, static_cast<std::size_t>(std::max(length, 0)));
+    if (buffer.size() >= kFlushSize) {
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+      if (!out)
+        break;
+    }
+  }
+  if (out)
+    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  out.close();
+  if (!out) {
+    error = path + ": writing the file failed: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+} // namespace samples
+} // namespace pcl_ufm

@@ -1,0 +1,689 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hole_closing.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+
+/** A component with fewer points than 1 / kSmallComponentRatio of the largest one is a
+ * small component. */
+constexpr std::uint32_t kSmallComponentRatio = 100;
+
+/** Whether link edges (pairs of the other two corners of a point's triangles) form one
+ * simple cycle. \a ends is scratch. */
+bool
+isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+           std::vector<std::uint32_t>& ends)
+{
+  if (link.size() < 3)
+    return false;
+  ends.clear();
+  for (const auto& edge : link) {
+    ends.push_back(edge.first);
+    ends.push_back(edge.second);
+  }
+  std::sort(ends.begin(), ends.end());
+  // Every node of a cycle has degree exactly 2, and there are as many nodes as edges.
+  for (std::size_t i = 0; i < ends.size(); i += 2)
+    if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
+      return false;
+  // Connected: walk from the first edge.
+  const std::size_t count = link.size();
+  std::vector<char> used(count, 0);
+  std::uint32_t node = link[0].second;
+  used[0] = 1;
+  std::size_t walked = 1;
+  while (true) {
+    std::size_t next = count;
+    for (std::size_t i = 0; i < count; ++i)
+      if (!used[i] && (link[i].first == node || link[i].second == node)) {
+        next = i;
+        break;
+      }
+    if (next == count)
+      break;
+    used[next] = 1;
+    ++walked;
+    node = link[next].first == node ? link[next].second : link[next].first;
+  }
+  return walked == count;
+}
+
+/** One region as an exact problem, solved by backtracking. */
+class RegionSolver {
+ public:
+  enum class Result { solved, no_solution, too_large };
+
+  RegionSolver(const TriangleTable& table,
+               const MatchingIndices& indices,
+               std::vector<std::uint8_t>& in_mesh,
+               const ClosingLimits& limits)
+  : table_(table)
+  , indices_(indices)
+  , in_mesh_(in_mesh)
+  , limits_(limits)
+  , vertex_local_(table.vertex_count, kNone)
+  , triangle_local_(table.triangleCount(), kNone)
+  , edge_local_(table.edgeCount(), kNone)
+  {}
+
+  /** Solves the region of \a points; on success the mesh is updated. */
+  Result
+  solve(const std::vector<std::uint32_t>& points,
+        std::size_t& added,
+        std::size_t& removed)
+  {
+    Result result = Result::no_solution;
+    if (build(points)) {
+      nodes_ = 0;
+      aborted_ = false;
+      if (propagateFixed() && search()) {
+        apply(added, removed);
+        result = Result::solved;
+      }
+    }
+    else {
+      result = Result::too_large;
+    }
+    clear(points);
+    return result;
+  }
+
+ private:
+  enum Decision : std::uint8_t { undecided = 0, chosen = 1, excluded = 2 };
+
+  bool
+  inRegion(std::uint32_t v) const
+  {
+    return vertex_local_[v] != kNone;
+  }
+
+  bool
+  build(const std::vector<std::uint32_t>& points)
+  {
+    region_ = points;
+    for (std::uint32_t i = 0; i < points.size(); ++i)
+      vertex_local_[points[i]] = i;
+    free_.clear();
+    fixed_.clear();
+    for (const std::uint32_t v : points)
+      for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+           ++s) {
+        const std::uint32_t t = table_.vertex_triangles[s];
+        if (triangle_local_[t] != kNone)
+          continue;
+        const std::uint32_t* c = &table_.corners[3 * t];
+        if (inRegion(c[0]) && inRegion(c[1]) && inRegion(c[2])) {
+          triangle_local_[t] = static_cast<std::uint32_t>(free_.size());
+          free_.push_back(t);
+        }
+        else if (in_mesh_[t]) {
+          triangle_local_[t] = kNone - 1; // fixed
+          fixed_.push_back(t);
+        }
+      }
+    if (free_.size() > limits_.region_triangles)
+      return false;
+
+    // Local edges: both endpoints in the region.
+    edges_.clear();
+    auto local_edge = [&](std::uint32_t e) {
+      if (edge_local_[e] == kNone) {
+        edge_local_[e] = static_cast<std::uint32_t>(edges_.size());
+        edges_.push_back(e);
+      }
+      return edge_local_[e];
+    };
+    free_edges_.resize(3 * free_.size());
+    for (std::size_t i = 0; i < free_.size(); ++i)
+      for (int j = 0; j < 3; ++j)
+        free_edges_[3 * i + j] = local_edge(table_.triangle_edges[3 * free_[i] + j]);
+    std::vector<std::uint32_t> fixed_edges;
+    for (const std::uint32_t t : fixed_)
+      for (int j = 0; j < 3; ++j) {
+        const std::uint32_t e = table_.triangle_edges[3 * t + j];
+        if (inRegion(table_.edge_vertices[2 * e]) &&
+            inRegion(table_.edge_vertices[2 * e + 1]))
+          fixed_edges.push_back(local_edge(e));
+      }
+    const std::size_t edge_count = edges_.size();
+    count_.assign(edge_count, 0);
+    for (const std::uint32_t e : fixed_edges)
+      ++count_[e];
+    undecided_.assign(edge_count, 0);
+
+    // Edge -> free triangles, each list in UFM preference order: larger M_f (wanted by
+    // more umbrellas) first, then smaller size.
+    edge_offsets_.assign(edge_count + 1, 0);
+    for (const std::uint32_t e : free_edges_)
+      ++edge_offsets_[e + 1];
+    std::partial_sum(edge_offsets_.begin(), edge_offsets_.end(), edge_offsets_.begin());
+    edge_free_.resize(free_edges_.size());
+    {
+      std::vector<std::uint32_t> fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
+      for (std::size_t i = 0; i < free_.size(); ++i)
+        for (int j = 0; j < 3; ++j)
+          edge_free_[fill[free_edges_[3 * i + j]]++] = static_cast<std::uint32_t>(i);
+    }
+    auto preferred = [&](std::uint32_t a, std::uint32_t b) {
+      const std::uint32_t ta = free_[a], tb = free_[b];
+      if (indices_.absolute(ta) != indices_.absolute(tb))
+        return indices_.absolute(ta) > indices_.absolute(tb);
+      if (table_.size[ta] != table_.size[tb])
+        return table_.size[ta] < table_.size[tb];
+      return ta < tb;
+    };
+    for (std::size_t e = 0; e < edge_count; ++e) {
+      std::sort(edge_free_.begin() + edge_offsets_[e],
+                edge_free_.begin() + edge_offsets_[e + 1],
+                preferred);
+      undecided_[e] = edge_offsets_[e + 1] - edge_offsets_[e];
+    }
+
+    // Per region point: fixed triangles at it, free triangles at it.
+    const std::size_t n = points.size();
+    fixed_at_.assign(n, 0);
+    chosen_at_.assign(n, 0);
+    undecided_at_.assign(n, 0);
+    point_fixed_offsets_.assign(n + 1, 0);
+    point_free_offsets_.assign(n + 1, 0);
+    for (const std::uint32_t t : fixed_)
+      for (int k = 0; k < 3; ++k)
+        if (inRegion(table_.corners[3 * t + k]))
+          ++point_fixed_offsets_[vertex_local_[table_.corners[3 * t + k]] + 1];
+    for (const std::uint32_t t : free_)
+      for (int k = 0; k < 3; ++k)
+        ++point_free_offsets_[vertex_local_[table_.corners[3 * t + k]] + 1];
+    std::partial_sum(point_fixed_offsets_.begin(),
+                     point_fixed_offsets_.end(),
+                     point_fixed_offsets_.begin());
+    std::partial_sum(point_free_offsets_.begin(),
+                     point_free_offsets_.end(),
+                     point_free_offsets_.begin());
+    point_fixed_.resize(point_fixed_offsets_[n]);
+    point_free_.resize(point_free_offsets_[n]);
+    {
+      std::vector<std::uint32_t> fill(point_fixed_offsets_.begin(),
+                                      point_fixed_offsets_.end() - 1);
+      for (const std::uint32_t t : fixed_)
+        for (int k = 0; k < 3; ++k)
+          if (inRegion(table_.corners[3 * t + k]))
+            point_fixed_[fill[vertex_local_[table_.corners[3 * t + k]]]++] = t;
+      std::vector<std::uint32_t> fill_free(point_free_offsets_.begin(),
+                                           point_free_offsets_.end() - 1);
+      for (std::size_t i = 0; i < free_.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+          point_free_[fill_free[vertex_local_[table_.corners[3 * free_[i] + k]]]++] =
+              static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      fixed_at_[p] = point_fixed_offsets_[p + 1] - point_fixed_offsets_[p];
+      undecided_at_[p] = point_free_offsets_[p + 1] - point_free_offsets_[p];
+    }
+
+    decision_.assign(free_.size(), undecided);
+    trail_.clear();
+    open_position_.assign(edge_count, kNone);
+    open_.clear();
+    for (std::uint32_t e = 0; e < edge_count; ++e)
+      updateOpen(e);
+    return true;
+  }
+
+  void
+  clear(const std::vector<std::uint32_t>& points)
+  {
+    for (const std::uint32_t v : points)
+      vertex_local_[v] = kNone;
+    for (const std::uint32_t t : free_)
+      triangle_local_[t] = kNone;
+    for (const std::uint32_t t : fixed_)
+      triangle_local_[t] = kNone;
+    for (const std::uint32_t e : edges_)
+      edge_local_[e] = kNone;
+  }
+
+  /** Keeps open_ = the edges in exactly one triangle (the front to close). */
+  void
+  updateOpen(std::uint32_t e)
+  {
+    const bool open = count_[e] == 1;
+    if (open && open_position_[e] == kNone) {
+      open_position_[e] = static_cast<std::uint32_t>(open_.size());
+      open_.push_back(e);
+    }
+    else if (!open && open_position_[e] != kNone) {
+      const std::uint32_t last = open_.back();
+      open_[open_position_[e]] = last;
+      open_position_[last] = open_position_[e];
+      open_.pop_back();
+      open_position_[e] = kNone;
+    }
+  }
+
+  std::uint32_t
+  localPoint(std::uint32_t i, int k) const
+  {
+    return vertex_local_[table_.corners[3 * free_[i] + k]];
+  }
+
+  bool
+  pointStillPossible(std::uint32_t p) const
+  {
+    return fixed_at_[p] + chosen_at_[p] + undecided_at_[p] > 0;
+  }
+
+  bool
+  exclude(std::uint32_t i)
+  {
+    decision_[i] = excluded;
+    trail_.push_back(i);
+    bool feasible = true;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t p = localPoint(i, k);
+      --undecided_at_[p];
+      feasible = feasible && pointStillPossible(p);
+    }
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t e = free_edges_[3 * i + j];
+      --undecided_[e];
+      feasible = feasible && !(count_[e] == 1 && undecided_[e] == 0);
+    }
+    return feasible;
+  }
+
+  bool
+  choose(std::uint32_t i)
+  {
+    ++nodes_;
+    decision_[i] = chosen;
+    trail_.push_back(i);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t p = localPoint(i, k);
+      --undecided_at_[p];
+      ++chosen_at_[p];
+    }
+    bool feasible = true;
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t e = free_edges_[3 * i + j];
+      --undecided_[e];
+      ++count_[e];
+      updateOpen(e);
+      feasible = feasible && count_[e] <= 2;
+    }
+    if (!feasible)
+      return false;
+    // An edge in two triangles takes no more.
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t e = free_edges_[3 * i + j];
+      if (count_[e] != 2)
+        continue;
+      for (std::uint32_t a = edge_offsets_[e]; a < edge_offsets_[e + 1]; ++a)
+        if (decision_[edge_free_[a]] == undecided && !exclude(edge_free_[a]))
+          return false;
+    }
+    for (int k = 0; k < 3; ++k)
+      if (!closePointIfComplete(localPoint(i, k)))
+        return false;
+    return true;
+  }
+
+  void
+  undo(std::size_t mark)
+  {
+    while (trail_.size() > mark) {
+      const std::uint32_t i = trail_.back();
+      trail_.pop_back();
+      const bool was_chosen = decision_[i] == chosen;
+      decision_[i] = undecided;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t p = localPoint(i, k);
+        ++undecided_at_[p];
+        if (was_chosen)
+          --chosen_at_[p];
+      }
+      for (int j = 0; j < 3; ++j) {
+        const std::uint32_t e = free_edges_[3 * i + j];
+        ++undecided_[e];
+        if (was_chosen) {
+          --count_[e];
+          updateOpen(e);
+        }
+      }
+    }
+  }
+
+  /** Excludes the free triangles on edges the fixed triangles already close. */
+  bool
+  propagateFixed()
+  {
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (count_[e] > 2)
+        return false;
+      if (count_[e] == 1 && undecided_[e] == 0)
+        return false;
+      if (count_[e] == 2)
+        for (std::uint32_t a = edge_offsets_[e]; a < edge_offsets_[e + 1]; ++a)
+          if (decision_[edge_free_[a]] == undecided && !exclude(edge_free_[a]))
+            return false;
+    }
+    for (std::uint32_t p = 0; p < region_.size(); ++p)
+      if (!pointStillPossible(p) || !closePointIfComplete(p))
+        return false;
+    return true;
+  }
+
+  /** The link of region point p: fixed triangles and chosen free ones. */
+  void
+  collectLink(std::uint32_t p)
+  {
+    const std::uint32_t v = region_[p];
+    link_.clear();
+    std::uint32_t a, b;
+    for (std::uint32_t i = point_fixed_offsets_[p]; i < point_fixed_offsets_[p + 1]; ++i) {
+      table_.otherCorners(point_fixed_[i], v, a, b);
+      link_.emplace_back(a, b);
+    }
+    for (std::uint32_t i = point_free_offsets_[p]; i < point_free_offsets_[p + 1]; ++i)
+      if (decision_[point_free_[i]] == chosen) {
+        table_.otherCorners(free_[point_free_[i]], v, a, b);
+        link_.emplace_back(a, b);
+      }
+  }
+
+  /** When p's triangles close into cycles, p takes no more triangles: one cycle and it
+   * is done (the rest at p are excluded), more than one and this branch fails. */
+  bool
+  closePointIfComplete(std::uint32_t p)
+  {
+    if (chosen_at_[p] + fixed_at_[p] < 3)
+      return true;
+    collectLink(p);
+    ends_.clear();
+    for (const auto& edge : link_) {
+      ends_.push_back(edge.first);
+      ends_.push_back(edge.second);
+    }
+    std::sort(ends_.begin(), ends_.end());
+    for (std::size_t i = 0; i < ends_.size(); i += 2)
+      if (ends_[i] != ends_[i + 1])
+        return true; // a node of degree 1: p's fan is still open
+    if (!isOneCycle(link_, ends_))
+      return false;
+    for (std::uint32_t i = point_free_offsets_[p]; i < point_free_offsets_[p + 1]; ++i)
+      if (decision_[point_free_[i]] == undecided && !exclude(point_free_[i]))
+        return false;
+    return true;
+  }
+
+  bool
+  everyPointIsADisc()
+  {
+    for (std::uint32_t p = 0; p < region_.size(); ++p) {
+      collectLink(p);
+      if (!isOneCycle(link_, ends_))
+        return false;
+    }
+    return true;
+  }
+
+  bool
+  search()
+  {
+    if (nodes_ > limits_.search_nodes) {
+      aborted_ = true;
+      return false;
+    }
+    // The open edge with the fewest ways to close it (first fail); ties: lowest edge.
+    std::uint32_t best = kNone;
+    for (const std::uint32_t e : open_)
+      if (best == kNone || undecided_[e] < undecided_[best] ||
+          (undecided_[e] == undecided_[best] && e < best))
+        best = e;
+    if (best == kNone)
+      return everyPointIsADisc();
+    if (undecided_[best] == 0)
+      return false;
+    for (std::uint32_t a = edge_offsets_[best]; a < edge_offsets_[best + 1]; ++a) {
+      const std::uint32_t i = edge_free_[a];
+      if (decision_[i] != undecided)
+        continue;
+      const std::size_t mark = trail_.size();
+      if (choose(i) && search())
+        return true;
+      undo(mark);
+      if (aborted_ || !exclude(i))
+        return false;
+    }
+    return false;
+  }
+
+  void
+  apply(std::size_t& added, std::size_t& removed)
+  {
+    for (std::size_t i = 0; i < free_.size(); ++i) {
+      const std::uint8_t now = decision_[i] == chosen ? 1 : 0;
+      if (now && !in_mesh_[free_[i]])
+        ++added;
+      if (!now && in_mesh_[free_[i]])
+        ++removed;
+      in_mesh_[free_[i]] = now;
+    }
+  }
+
+  const TriangleTable& table_;
+  const MatchingIndices& indices_;
+  std::vector<std::uint8_t>& in_mesh_;
+  const ClosingLimits& limits_;
+
+  // Global maps to local numbers, kNone outside the current region.
+  std::vector<std::uint32_t> vertex_local_;
+  std::vector<std::uint32_t> triangle_local_;
+  std::vector<std::uint32_t> edge_local_;
+
+  std::vector<std::uint32_t> region_;
+  std::vector<std::uint32_t> free_;  ///< triangles with every corner in the region
+  std::vector<std::uint32_t> fixed_; ///< mesh triangles with a corner outside it
+  std::vector<std::uint32_t> edges_; ///< local edge -> global edge
+  std::vector<std::uint32_t> free_edges_; ///< 3 local edges per free triangle
+  std::vector<std::uint8_t> count_;        ///< triangles on each edge: fixed + chosen
+  std::vector<std::uint32_t> undecided_;   ///< undecided free triangles on each edge
+  std::vector<std::uint32_t> edge_offsets_;
+  std::vector<std::uint32_t> edge_free_;
+  std::vector<std::uint32_t> fixed_at_, chosen_at_, undecided_at_;
+  std::vector<std::uint32_t> point_fixed_offsets_, point_fixed_;
+  std::vector<std::uint32_t> point_free_offsets_, point_free_;
+  std::vector<std::uint8_t> decision_;
+  std::vector<std::uint32_t> trail_;
+  std::vector<std::uint32_t> open_;
+  std::vector<std::uint32_t> open_position_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link_;
+  std::vector<std::uint32_t> ends_;
+  std::size_t nodes_ = 0;
+  bool aborted_ = false;
+};
+
+} // namespace
+
+std::vector<std::uint32_t>
+smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  // Components of mesh triangles joined across edges, by union-find over the edges.
+  const std::size_t triangle_count = table.triangleCount();
+  std::vector<std::uint32_t> parent(triangle_count);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (std::size_t e = 0; e < table.edgeCount(); ++e) {
+    std::uint32_t first = kNone;
+    for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i) {
+      const std::uint32_t t = table.edge_triangles[i];
+      if (!in_mesh[t])
+        continue;
+      if (first == kNone)
+        first = t;
+      else {
+        const std::uint32_t a = find(first), b = find(t);
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  // Points per component (a point is counted in the component of each triangle at it).
+  std::vector<std::uint32_t> points_in(triangle_count, 0);
+  std::vector<std::uint32_t> component_of_point(table.vertex_count, kNone);
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+      const std::uint32_t t = table.vertex_triangles[s];
+      if (in_mesh[t]) {
+        component_of_point[v] = find(t);
+        ++points_in[component_of_point[v]];
+        break;
+      }
+    }
+  const std::uint32_t largest = *std::max_element(points_in.begin(), points_in.end());
+  std::vector<std::uint32_t> small;
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+    if (component_of_point[v] != kNone &&
+        points_in[component_of_point[v]] * kSmallComponentRatio < largest)
+      small.push_back(v);
+  return small;
+}
+
+bool
+isClosedDisc(const TriangleTable& table,
+             const std::vector<std::uint8_t>& in_mesh,
+             std::uint32_t v)
+{
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  std::vector<std::uint32_t> ends;
+  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    if (!in_mesh[t])
+      continue;
+    std::uint32_t a, b;
+    table.otherCorners(t, v, a, b);
+    link.emplace_back(a, b);
+  }
+  return isOneCycle(link, ends);
+}
+
+ClosingReport
+closeHoles(const TriangleTable& table,
+           const MatchingIndices& indices,
+           std::vector<std::uint8_t>& in_mesh,
+           const ClosingLimits& limits)
+{
+  ClosingReport report;
+  const std::uint32_t n = table.vertex_count;
+  std::vector<std::uint8_t> bad(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    bad[v] = isClosedDisc(table, in_mesh, v) ? 0 : 1;
+  // Small closed pieces beside the surface (a tetrahedron's four faces all matched,
+  // say) hold points that the surface needs: their points count as open too.
+  const std::vector<std::uint32_t> small = smallComponentPoints(table, in_mesh);
+  for (const std::uint32_t v : small)
+    bad[v] = 1;
+  report.small_component_points = small.size();
+  const std::size_t bad_before = std::count(bad.begin(), bad.end(), 1);
+  if (bad_before == 0)
+    return report;
+
+  RegionSolver solver(table, indices, in_mesh, limits);
+  std::vector<std::uint8_t> seen(n, 0);      // visited by a region's search
+  std::vector<std::uint8_t> in_region(n, 0); // scratch of the growth
+  std::vector<std::uint32_t> region, stack, grown;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (!bad[seed] || seen[seed])
+      continue;
+    // The cluster: bad points connected by Delaunay edges.
+    region.clear();
+    stack.assign(1, seed);
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      region.push_back(v);
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
+           ++s)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = table.corners[3 * table.vertex_triangles[s] + k];
+          if (bad[w] && !seen[w]) {
+            seen[w] = 1;
+            stack.push_back(w);
+          }
+        }
+    }
+    ++report.regions;
+    std::sort(region.begin(), region.end());
+
+    bool solved = false;
+    for (int step = 0; step <= limits.growth_steps; ++step) {
+      report.largest_region = std::max(report.largest_region, region.size());
+      std::size_t added = 0, removed = 0;
+      const auto result = solver.solve(region, added, removed);
+      if (result == RegionSolver::Result::solved) {
+        report.added_triangles += added;
+        report.removed_triangles += removed;
+        solved = true;
+        break;
+      }
+      if (result == RegionSolver::Result::too_large || step == limits.growth_steps)
+        break;
+      // Grow by one ring: the mesh neighbours, or the Delaunay neighbours where the
+      // region has no mesh around it.
+      for (const std::uint32_t v : region)
+        in_region[v] = 1;
+      grown.clear();
+      for (int pass = 0; pass < 2 && grown.empty(); ++pass)
+        for (const std::uint32_t v : region)
+          for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
+               ++s) {
+            const std::uint32_t t = table.vertex_triangles[s];
+            if (pass == 0 && !in_mesh[t])
+              continue;
+            for (int k = 0; k < 3; ++k) {
+              const std::uint32_t w = table.corners[3 * t + k];
+              if (!in_region[w]) {
+                in_region[w] = 1;
+                grown.push_back(w);
+              }
+            }
+          }
+      for (const std::uint32_t v : region)
+        in_region[v] = 0;
+      for (const std::uint32_t v : grown)
+        in_region[v] = 0;
+      if (grown.empty())
+        break;
+      region.insert(region.end(), grown.begin(), grown.end());
+      std::sort(region.begin(), region.end());
+    }
+    if (solved) {
+      ++report.closed_regions;
+      for (const std::uint32_t v : region) {
+        bad[v] = 0;
+        seen[v] = 1;
+      }
+    }
+    else {
+      ++report.unclosed_regions;
+    }
+  }
+
+  for (std::uint32_t v = 0; v < n; ++v)
+    report.unclosed_points += isClosedDisc(table, in_mesh, v) ? 0 : 1;
+  report.small_component_points_left = smallComponentPoints(table, in_mesh).size();
+  const std::size_t bad_after = report.unclosed_points + report.small_component_points_left;
+  report.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;
+  return report;
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "matching_indices.h"
+#include "triangle_table.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** What closing did. */
+struct ClosingReport {
+  std::size_t regions = 0;          ///< clusters of points that were not a closed disc
+  std::size_t closed_regions = 0;   ///< of them, closed
+  std::size_t unclosed_regions = 0; ///< no solution within the limits
+  std::size_t largest_region = 0;   ///< points in the largest region solved or tried
+  std::size_t added_triangles = 0;
+  std::size_t removed_triangles = 0;
+  std::size_t closed_points = 0;    ///< points that were not a disc before and are now
+  std::size_t unclosed_points = 0;  ///< points that are still not a closed disc
+  std::size_t small_component_points = 0;      ///< on small components, before
+  std::size_t small_component_points_left = 0; ///< on small components, after
+};
+
+/** Bounds on the exact search, so that closing ends in time linear in the cloud. */
+struct ClosingLimits {
+  int growth_steps = 6;                 ///< rings added to a region without a solution
+  std::size_t region_triangles = 4000;  ///< free triangles above which a region is not
+                                        ///< searched
+  std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
+};
+
+/** Closes the holes the matching left (../ALGORITHM.md section 8b). A point is good when
+ * its mesh triangles form one closed fan (disc). Each connected cluster of points that
+ * are not good becomes a small exact problem: choose Delaunay triangles with all corners
+ * in the region so that every edge of the region lies in 0 or 2 triangles and every
+ * point's triangles form one disc, the triangles outside the region fixed. Choices follow
+ * the UFM preference (larger M_f, then smaller size) by backtracking; a region without a
+ * solution grows by one ring of points and is tried again. Only Delaunay triangles are
+ * ever added, so no self-intersection can arise.
+ *
+ * \param in_mesh per triangle, 1 when in the mesh; updated */
+ClosingReport
+closeHoles(const TriangleTable& table,
+           const MatchingIndices& indices,
+           std::vector<std::uint8_t>& in_mesh,
+           const ClosingLimits& limits = ClosingLimits());
+
+/** Points on small components of the mesh: fewer than 1% of the largest component's
+ * points (edge-connected components). */
+std::vector<std::uint32_t>
+smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+
+/** Whether the mesh triangles at v form exactly one closed fan. */
+bool
+isClosedDisc(const TriangleTable& table,
+             const std::vector<std::uint8_t>& in_mesh,
+             std::uint32_t v);
+
+} // namespace pcl_ufm

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "orientation.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace pcl_ufm {
+
+namespace {
+
+/** One side of a triangle, keyed by its sorted endpoints. */
+struct Side {
+  std::uint32_t low;
+  std::uint32_t high;
+  std::uint32_t triangle;
+
+  bool
+  operator<(const Side& other) const
+  {
+    if (low != other.low)
+      return low < other.low;
+    if (high != other.high)
+      return high < other.high;
+    return triangle < other.triangle;
+  }
+};
+
+/** +1 when triangle t walks from a to b, -1 when from b to a. */
+int
+direction(const std::array<std::uint32_t, 3>& t, std::uint32_t a, std::uint32_t b)
+{
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a)
+      return t[(k + 1) % 3] == b ? 1 : -1;
+  return 0;
+}
+
+} // namespace
+
+OrientationReport
+orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                const std::vector<double>& xyz)
+{
+  OrientationReport report;
+  const std::size_t count = triangles.size();
+  std::vector<Side> sides;
+  sides.reserve(3 * count);
+  for (std::size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = triangles[t][k];
+      const std::uint32_t b = triangles[t][(k + 1) % 3];
+      sides.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t)});
+    }
+  std::sort(sides.begin(), sides.end());
+
+  // Neighbour across each side, when the edge has exactly two triangles.
+  constexpr std::uint32_t kNone = 0xffffffffu;
+  std::vector<std::uint32_t> neighbour(3 * count, kNone);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> side_edges(3 * count);
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j].low == sides[i].low &&
+           sides[j].high == sides[i].high)
+      ++j;
+    if (j - i == 2) {
+      const std::uint32_t t0 = sides[i].triangle, t1 = sides[i + 1].triangle;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = triangles[t0][k], b = triangles[t0][(k + 1) % 3];
+        if (std::min(a, b) == sides[i].low && std::max(a, b) == sides[i].high)
+          neighbour[3 * t0 + k] = t1;
+        const std::uint32_t c = triangles[t1][k], d = triangles[t1][(k + 1) % 3];
+        if (std::min(c, d) == sides[i].low && std::max(c, d) == sides[i].high)
+          neighbour[3 * t1 + k] = t0;
+      }
+    }
+    i = j;
+  }
+  sides.clear();
+  sides.shrink_to_fit();
+
+  // Reversing a triangle swaps corners 1 and 2, so its sides 0 (c0 c1) and 2 (c2 c0)
+  // trade places.
+  auto flip = [&](std::uint32_t t) {
+    std::swap(triangles[t][1], triangles[t][2]);
+    std::swap(neighbour[3 * t], neighbour[3 * t + 2]);
+  };
+
+  std::vector<std::uint32_t> component(count, kNone);
+  std::vector<std::uint32_t> stack;
+  std::vector<std::uint32_t> members;
+  for (std::size_t seed = 0; seed < count; ++seed) {
+    if (component[seed] != kNone)
+      continue;
+    const auto id = static_cast<std::uint32_t>(report.components++);
+    members.clear();
+    component[seed] = id;
+    stack.push_back(static_cast<std::uint32_t>(seed));
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      members.push_back(t);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t u = neighbour[3 * t + k];
+        if (u == kNone || component[u] != kNone)
+          continue;
+        // Neighbours walk a shared edge in opposite directions.
+        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        if (direction(triangles[u], a, b) == 1)
+          flip(u);
+        component[u] = id;
+        stack.push_back(u);
+      }
+    }
+
+    // Outward: positive signed volume about the component's centroid.
+    double centroid[3] = {0.0, 0.0, 0.0};
+    for (const std::uint32_t t : members)
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c)
+          centroid[c] += xyz[3 * triangles[t][k] + c];
+    for (double& c : centroid)
+      c /= 3.0 * static_cast<double>(members.size());
+    double volume = 0.0;
+    for (const std::uint32_t t : members) {
+      double p[3][3];
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c)
+          p[k][c] = xyz[3 * triangles[t][k] + c] - centroid[c];
+      volume += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
+                p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+                p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+    }
+    if (volume < 0.0)
+      for (const std::uint32_t t : members)
+        flip(t);
+  }
+
+  for (std::size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t u = neighbour[3 * t + k];
+      if (u != kNone && u > t &&
+          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1)
+        ++report.conflicts;
+    }
+  return report;
+}
+
+} // namespace pcl_ufm

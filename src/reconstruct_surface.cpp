@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <pcl_ufm/reconstruct_surface.h>
+
+#include "delaunay_backend.h"
+#include "hole_closing.h"
+#include "orientation.h"
+#include "triangle_table.h"
+#include "umbrella_matching.h"
+#include "usable_points.h"
+
+#include <chrono>
+#include <new>
+#include <thread>
+
+namespace pcl_ufm {
+
+namespace {
+
+class Stopwatch {
+ public:
+  double
+  lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void
+fail(ReconstructionStatistics& statistics, Failure failure, std::string message)
+{
+  statistics.failure = failure;
+  statistics.failure_message = std::move(message);
+}
+
+unsigned int
+resolveThreads(unsigned int requested)
+{
+  if (requested > 0)
+    return requested;
+  const unsigned int hardware = std::thread::hardware_concurrency();
+  return hardware > 0 ? hardware : 1;
+}
+
+void
+runPipeline(const PointView& points,
+            const std::vector<int>* indices,
+            const Parameters& parameters,
+            std::vector<Triangle>& triangles,
+            ReconstructionStatistics& statistics,
+            Stopwatch& stage)
+{
+  if (points.count > 0 && points.xyz == nullptr)
+    return fail(statistics, Failure::no_input, "the point view has no data");
+  const unsigned int threads = resolveThreads(parameters.number_of_threads);
+
+  UsablePoints usable;
+  std::string error;
+  if (!collectUsablePoints(points, indices, usable, error))
+    return fail(statistics, Failure::invalid_indices, error);
+  statistics.input_points = usable.input_points;
+  statistics.skipped_points = usable.skipped_points;
+  statistics.merged_points = usable.merged_points;
+  statistics.usable_points = usable.size();
+  statistics.unmatched_points = usable.size();
+  statistics.seconds.preparation = stage.lap();
+  if (usable.size() < 4)
+    return fail(statistics,
+                Failure::too_few_points,
+                "only " + std::to_string(usable.size()) +
+                    " usable (finite, distinct) points; at least 4 are needed");
+  if (usable.size() > 0xfffffff0u)
+    return fail(statistics, Failure::out_of_memory, "more than 2^32 points");
+
+  DelaunayFaces faces;
+  if (!computeDelaunayFaces(usable.xyz, faces, error))
+    return fail(statistics, Failure::internal_error, error);
+  statistics.seconds.delaunay = stage.lap();
+  if (faces.dimension < 3)
+    return fail(statistics,
+                Failure::degenerate_input,
+                std::string("all usable points are ") +
+                    (faces.dimension == 2 ? "coplanar" : "collinear") +
+                    " (Delaunay dimension " + std::to_string(faces.dimension) +
+                    "): no closed surface passes through them");
+
+  TriangleTable table;
+  statistics.delaunay_triangles = faces.gabriel.size();
+  for (const std::uint8_t g : faces.gabriel)
+    statistics.gabriel_triangles += g;
+  buildTriangleTable(faces, usable.xyz, table);
+  statistics.seconds.extraction = stage.lap();
+
+  UmbrellaMatching matching(table);
+  matching.buildInitialUmbrellas(parameters.initial_candidates, threads);
+  statistics.seconds.initial_umbrellas = stage.lap();
+  matching.setYieldOwnPicks(parameters.yield_to_neighbours);
+  matching.iterate(parameters.maximum_iterations, parameters.schedule, threads);
+  statistics.seconds.iterations = stage.lap();
+
+  statistics.iterations = matching.iterations;
+  statistics.stop_reason = matching.stop_reason;
+  statistics.matched_per_iteration = matching.matched_per_iteration;
+  statistics.rebuilt_umbrellas = matching.rebuilt_umbrellas;
+  statistics.initial_fallback_points = matching.initial_fallback_points;
+  statistics.umbrella_less_points = matching.umbrella_less_points;
+  statistics.matched_points = matching.matchedCount();
+  statistics.unmatched_points = usable.size() - matching.matchedCount();
+  statistics.matching_percentage =
+      100.0 * static_cast<double>(matching.matchedCount()) /
+      static_cast<double>(usable.size());
+
+  std::vector<std::uint8_t> in_mesh(table.triangleCount(), 0);
+  for (const std::uint32_t t : matching.fullyMatchedTriangles())
+    in_mesh[t] = 1;
+  if (parameters.close_holes) {
+    const ClosingReport closing = closeHoles(table, matching.indices(), in_mesh);
+    statistics.closing_regions = closing.regions;
+    statistics.closed_regions = closing.closed_regions;
+    statistics.unclosed_regions = closing.unclosed_regions;
+    statistics.largest_closing_region = closing.largest_region;
+    statistics.closing_added_triangles = closing.added_triangles;
+    statistics.closing_removed_triangles = closing.removed_triangles;
+    statistics.closed_points = closing.closed_points;
+    statistics.unclosed_points = closing.unclosed_points;
+  }
+  else {
+    for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+      statistics.unclosed_points += isClosedDisc(table, in_mesh, v) ? 0 : 1;
+  }
+  statistics.seconds.closing = stage.lap();
+
+  triangles.clear();
+  for (std::size_t t = 0; t < in_mesh.size(); ++t)
+    if (in_mesh[t])
+      triangles.push_back({table.corners[3 * t], table.corners[3 * t + 1],
+                           table.corners[3 * t + 2]});
+  const OrientationReport orientation = orientTriangles(triangles, usable.xyz);
+  for (Triangle& triangle : triangles)
+    for (std::uint32_t& corner : triangle)
+      corner = usable.source_index[corner];
+  statistics.triangles = triangles.size();
+  statistics.connected_components = orientation.components;
+  statistics.orientation_conflicts = orientation.conflicts;
+  statistics.seconds.output = stage.lap();
+}
+
+} // namespace
+
+void
+reconstructSurface(const PointView& points,
+                   const std::vector<int>* indices,
+                   const Parameters& parameters,
+                   std::vector<Triangle>& triangles,
+                   ReconstructionStatistics& statistics)
+{
+  const auto start = std::chrono::steady_clock::now();
+  statistics = ReconstructionStatistics();
+  triangles.clear();
+  Stopwatch stage;
+  try {
+    runPipeline(points, indices, parameters, triangles, statistics, stage);
+  } catch (const std::bad_alloc&) {
+    fail(statistics, Failure::out_of_memory, "out of memory");
+  } catch (const std::exception& exception) {
+    fail(statistics, Failure::internal_error, exception.what());
+  }
+  if (statistics.failed()) {
+    triangles.clear();
+    statistics.triangles = 0;
+  }
+  statistics.seconds.total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+const char*
+toString(Failure failure)
+{
+  switch (failure) {
+  case Failure::none: return "none";
+  case Failure::no_input: return "no input";
+  case Failure::invalid_indices: return "invalid indices";
+  case Failure::too_few_points: return "too few points";
+  case Failure::degenerate_input: return "degenerate input";
+  case Failure::out_of_memory: return "out of memory";
+  case Failure::internal_error: return "internal error";
+  }
+  return "unknown";
+}
+
+const char*
+toString(StopReason reason)
+{
+  switch (reason) {
+  case StopReason::not_run: return "not run";
+  case StopReason::all_matched: return "all matched";
+  case StopReason::no_change: return "no change";
+  case StopReason::no_progress: return "no progress";
+  case StopReason::iteration_cap: return "iteration cap";
+  }
+  return "unknown";
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "triangle_table.h"
+
+#include "delaunay_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace pcl_ufm {
+
+float
+circumcircleDiameter(const double* p, const double* q, const double* r)
+{
+  const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  const double w[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+  const double d[3] = {r[0] - q[0], r[1] - q[1], r[2] - q[2]};
+  const double cross[3] = {u[1] * w[2] - u[2] * w[1],
+                           u[2] * w[0] - u[0] * w[2],
+                           u[0] * w[1] - u[1] * w[0]};
+  const double twice_area = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] +
+                                      cross[2] * cross[2]);
+  const double lengths = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) *
+                                   (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) *
+                                   (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+  if (!(twice_area > 0.0))
+    return std::numeric_limits<float>::infinity();
+  // R = |u| |w| |d| / (4 area) = lengths / (2 twice_area); diameter = 2R.
+  return static_cast<float>(lengths / twice_area);
+}
+
+void
+buildTriangleTable(DelaunayFaces& faces,
+                   const std::vector<double>& xyz,
+                   TriangleTable& table)
+{
+  table = TriangleTable();
+  const std::uint32_t n = static_cast<std::uint32_t>(xyz.size() / 3);
+  const std::size_t triangle_count = faces.gabriel.size();
+  table.vertex_count = n;
+
+  // Canonical numbering: bucket by lowest corner (counting sort), then order each
+  // bucket by the other two corners.
+  std::vector<std::uint32_t> order(triangle_count);
+  {
+    std::vector<std::uint32_t> bucket_start(n + 1, 0);
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      ++bucket_start[faces.corners[3 * t] + 1];
+    std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+    std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      order[fill[faces.corners[3 * t]]++] = static_cast<std::uint32_t>(t);
+    const auto& c = faces.corners;
+    for (std::uint32_t v = 0; v < n; ++v)
+      std::sort(order.begin() + bucket_start[v],
+                order.begin() + bucket_start[v + 1],
+                [&c](std::uint32_t a, std::uint32_t b) {
+                  return c[3 * a + 1] != c[3 * b + 1] ? c[3 * a + 1] < c[3 * b + 1]
+                                                      : c[3 * a + 2] < c[3 * b + 2];
+                });
+  }
+  table.corners.resize(3 * triangle_count);
+  table.gabriel.resize(triangle_count);
+  table.size.resize(triangle_count);
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    const std::uint32_t source = order[t];
+    for (int k = 0; k < 3; ++k)
+      table.corners[3 * t + k] = faces.corners[3 * source + k];
+    table.gabriel[t] = faces.gabriel[source];
+  }
+  faces = DelaunayFaces();
+  order.clear();
+  order.shrink_to_fit();
+
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    const std::uint32_t* c = &table.corners[3 * t];
+    table.size[t] = circumcircleDiameter(&xyz[3 * c[0]], &xyz[3 * c[1]], &xyz[3 * c[2]]);
+  }
+
+  // Vertex lists: visiting triangles in number order keeps each list ascending.
+  table.vertex_offsets.assign(n + 1, 0);
+  for (const std::uint32_t v : table.corners)
+    ++table.vertex_offsets[v + 1];
+  std::partial_sum(table.vertex_offsets.begin(),
+                   table.vertex_offsets.end(),
+                   table.vertex_offsets.begin());
+  table.vertex_triangles.resize(3 * triangle_count);
+  table.triangle_slots.resize(3 * triangle_count);
+  {
+    std::vector<std::uint32_t> fill(table.vertex_offsets.begin(),
+                                    table.vertex_offsets.end() - 1);
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t slot = fill[table.corners[3 * t + k]]++;
+        table.vertex_triangles[slot] = static_cast<std::uint32_t>(t);
+        table.triangle_slots[3 * t + k] = slot;
+      }
+  }
+
+  // Edges: each side (a, b) with a < b is bucketed at a; sorting a bucket by
+  // (b, triangle) groups the triangles of one edge, in ascending triangle order.
+  struct Side {
+    std::uint32_t upper;
+    std::uint32_t triangle;
+    std::uint32_t side; // 0, 1, 2 as in TriangleTable::triangle_edges
+  };
+  std::vector<std::uint32_t> side_start(n + 1, 0);
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    side_start[table.corners[3 * t] + 1] += 2;
+    side_start[table.corners[3 * t + 1] + 1] += 1;
+  }
+  std::partial_sum(side_start.begin(), side_start.end(), side_start.begin());
+  std::vector<Side> sides(3 * triangle_count);
+  {
+    std::vector<std::uint32_t> fill(side_start.begin(), side_start.end() - 1);
+    for (std::size_t t = 0; t < triangle_count; ++t) {
+      const std::uint32_t* c = &table.corners[3 * t];
+      const auto tt = static_cast<std::uint32_t>(t);
+      sides[fill[c[0]]++] = Side{c[1], tt, 0};
+      sides[fill[c[0]]++] = Side{c[2], tt, 1};
+      sides[fill[c[1]]++] = Side{c[2], tt, 2};
+    }
+  }
+  table.triangle_edges.resize(3 * triangle_count);
+  table.edge_triangles.resize(3 * triangle_count);
+  table.edge_offsets.clear();
+  table.edge_vertices.clear();
+  std::uint32_t position = 0;
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const auto begin = sides.begin() + side_start[a];
+    const auto end = sides.begin() + side_start[a + 1];
+    std::sort(begin, end, [](const Side& x, const Side& y) {
+      return x.upper != y.upper ? x.upper < y.upper : x.triangle < y.triangle;
+    });
+    for (auto side = begin; side != end; ++side) {
+      if (side == begin || side->upper != (side - 1)->upper) {
+        table.edge_offsets.push_back(position);
+        table.edge_vertices.push_back(a);
+        table.edge_vertices.push_back(side->upper);
+      }
+      const auto edge = static_cast<std::uint32_t>(table.edge_offsets.size() - 1);
+      table.triangle_edges[3 * side->triangle + side->side] = edge;
+      table.edge_triangles[position++] = side->triangle;
+    }
+  }
+  table.edge_offsets.push_back(position);
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+struct DelaunayFaces;
+
+/** Every Delaunay triangle with what the matching needs, in flat arrays.
+ *
+ * Triangles are numbered in lexicographic order of their ascending corner triples, so
+ * a triangle's number is a canonical tie-break that depends on the points only.
+ * Per-vertex lists ("slots") and per-edge lists are CSR arrays. */
+struct TriangleTable {
+  std::uint32_t vertex_count = 0;
+
+  // --- per triangle t ---
+  std::vector<std::uint32_t> corners; ///< 3t..3t+2, ascending
+  std::vector<float> size;            ///< diameter of the circumcircle (2R); inf if flat
+  std::vector<std::uint8_t> gabriel;  ///< 1: Gabriel face
+  /** Edge number of each side: 3t + 0 = (c0,c1), 3t + 1 = (c0,c2), 3t + 2 = (c1,c2). */
+  std::vector<std::uint32_t> triangle_edges;
+  /** Slot (position in vertex_triangles) of the triangle at each of its corners. */
+  std::vector<std::uint32_t> triangle_slots;
+
+  // --- per vertex v: the Delaunay triangle set D(v), ascending triangle number ---
+  std::vector<std::uint32_t> vertex_offsets;   ///< vertex_count + 1 entries
+  std::vector<std::uint32_t> vertex_triangles; ///< 3 * triangle count entries
+
+  // --- per edge e (a < b): the triangles on it, ascending ---
+  std::vector<std::uint32_t> edge_vertices;  ///< 2e, 2e + 1
+  std::vector<std::uint32_t> edge_offsets;   ///< edge count + 1 entries
+  std::vector<std::uint32_t> edge_triangles;
+
+  std::size_t
+  triangleCount() const
+  {
+    return size.size();
+  }
+  std::size_t
+  edgeCount() const
+  {
+    return edge_offsets.empty() ? 0 : edge_offsets.size() - 1;
+  }
+  /** The two corners of triangle t other than v (v must be a corner). */
+  void
+  otherCorners(std::uint32_t t, std::uint32_t v, std::uint32_t& a, std::uint32_t& b) const
+  {
+    const std::uint32_t* c = &corners[3 * t];
+    if (c[0] == v) {
+      a = c[1];
+      b = c[2];
+    }
+    else if (c[1] == v) {
+      a = c[0];
+      b = c[2];
+    }
+    else {
+      a = c[0];
+      b = c[1];
+    }
+  }
+};
+
+/** Builds the table from the Delaunay faces (consumed: \a faces is emptied to free
+ * memory early) and the point coordinates (3 doubles per point). */
+void
+buildTriangleTable(DelaunayFaces& faces,
+                   const std::vector<double>& xyz,
+                   TriangleTable& table);
+
+/** Diameter of the circle through three points (the smallest sphere through them);
+ * +inf for collinear points. */
+float
+circumcircleDiameter(const double* p, const double* q, const double* r);
+
+} // namespace pcl_ufm

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "umbrella_matching.h"
+
+#include "umbrella_builder.h"
+
+#include <algorithm>
+#include <cstring>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace pcl_ufm {
+
+namespace {
+
+/** Number of iterations without growth of the matched count after which the loop is
+ * taken to oscillate (../ALGORITHM.md section 7). */
+constexpr int kStallIterations = 5;
+
+/** A candidate triangle with its place in the removal queue. */
+struct QueueEntry {
+  std::uint64_t key;      ///< the four levels, packed; smaller is removed first
+  std::uint32_t triangle; ///< final tie-break: the canonical triangle number
+  std::uint32_t slot;
+
+  bool
+  operator<(const QueueEntry& other) const
+  {
+    return key != other.key ? key < other.key : triangle < other.triangle;
+  }
+};
+
+/** Larger triangles first: the bits of a non-negative float order like the float. */
+std::uint32_t
+descendingSizeBits(float size)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &size, sizeof(bits));
+  return ~bits;
+}
+
+/** Per-thread scratch of the umbrella (re)building. */
+struct Workspace {
+  UmbrellaBuilder builder;
+  std::vector<QueueEntry> entries;
+  std::vector<LinkEdge> queue;
+  std::vector<std::uint32_t> umbrella;
+};
+
+/** Builds the umbrella of v from the candidates in \a entries, in their sorted order;
+ * returns false when nothing survives. On success, entries[umbrella[i]] are the kept. */
+bool
+buildFromEntries(const TriangleTable& table, std::uint32_t v, Workspace& work)
+{
+  std::sort(work.entries.begin(), work.entries.end());
+  work.queue.resize(work.entries.size());
+  for (std::size_t i = 0; i < work.entries.size(); ++i)
+    table.otherCorners(work.entries[i].triangle, v, work.queue[i].a, work.queue[i].b);
+  work.builder.build(work.queue, work.umbrella);
+  return !work.umbrella.empty();
+}
+
+int
+threadCount(unsigned int threads)
+{
+  return threads == 0 ? 1 : static_cast<int>(threads);
+}
+
+} // namespace
+
+UmbrellaMatching::UmbrellaMatching(const TriangleTable& table) : table_(table) {}
+
+bool
+UmbrellaMatching::isFullyMatched(std::uint32_t v) const
+{
+  bool any = false;
+  for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
+    if (in_umbrella_[s]) {
+      if (indices_.absolute(table_.vertex_triangles[s]) != 3)
+        return false;
+      any = true;
+    }
+  return any;
+}
+
+void
+UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
+                                        unsigned int threads)
+{
+  const std::uint32_t n = table_.vertex_count;
+  in_umbrella_.assign(table_.vertex_triangles.size(), 0);
+  std::vector<std::uint8_t> outcome(n, 0); // 0 first set, 1 fallback, 2 none
+  const bool gabriel_first = candidates == InitialCandidates::gabriel_with_fallback;
+
+#pragma omp parallel num_threads(threadCount(threads))
+  {
+    Workspace work;
+#pragma omp for schedule(dynamic, 256)
+    for (std::int64_t vertex = 0; vertex < static_cast<std::int64_t>(n); ++vertex) {
+      const auto v = static_cast<std::uint32_t>(vertex);
+      const std::uint32_t begin = table_.vertex_offsets[v];
+      const std::uint32_t end = table_.vertex_offsets[v + 1];
+      bool built = false;
+      for (int attempt = gabriel_first ? 0 : 1; attempt < 2 && !built; ++attempt) {
+        work.entries.clear();
+        for (std::uint32_t s = begin; s < end; ++s) {
+          const std::uint32_t t = table_.vertex_triangles[s];
+          if (attempt == 0 && !table_.gabriel[t])
+            continue;
+          work.entries.push_back({descendingSizeBits(table_.size[t]), t, s});
+        }
+        built = buildFromEntries(table_, v, work);
+        if (built) {
+          for (const std::uint32_t i : work.umbrella)
+            in_umbrella_[work.entries[i].slot] = 1;
+          outcome[v] = static_cast<std::uint8_t>(gabriel_first ? attempt : 0);
+        }
+      }
+      if (!built)
+        outcome[v] = 2;
+    }
+  }
+  initial_fallback_points = std::count(outcome.begin(), outcome.end(), 1);
+  umbrella_less_points = std::count(outcome.begin(), outcome.end(), 2);
+
+  indices_.computeAll(table_, in_umbrella_);
+  matched_.assign(n, 0);
+  matched_count_ = 0;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    matched_[v] = isFullyMatched(v) ? 1 : 0;
+    matched_count_ += matched_[v];
+  }
+  matched_per_iteration.assign(1, matched_count_);
+  iterations = 0;
+  rebuilt_umbrellas = 0;
+  stop_reason = StopReason::not_run;
+}
+
+std::vector<std::uint32_t>
+UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int threads)
+{
+  std::vector<std::uint8_t> changed(points.size(), 0);
+#pragma omp parallel num_threads(threadCount(threads))
+  {
+    Workspace work;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(points.size()); ++i) {
+      const std::uint32_t v = points[i];
+      const std::uint32_t begin = table_.vertex_offsets[v];
+      const std::uint32_t end = table_.vertex_offsets[v + 1];
+      // The four-level removal queue (the paper's Fig. 3), smallest key removed first:
+      // M_f ascending, M_f(v) ascending (descending when yielding), M_f(e) ascending,
+      // size descending; ties by triangle number.
+      work.entries.clear();
+      for (std::uint32_t s = begin; s < end; ++s) {
+        const std::uint32_t t = table_.vertex_triangles[s];
+        const std::uint64_t own = yield_own_picks_ ? 1 - in_umbrella_[s] : in_umbrella_[s];
+        const std::uint64_t key =
+            (static_cast<std::uint64_t>(indices_.absolute(t)) << 37) | (own << 36) |
+            (static_cast<std::uint64_t>(indices_.neighbouring(t)) << 32) |
+            descendingSizeBits(table_.size[t]);
+        work.entries.push_back({key, t, s});
+      }
+      // A rebuild that yields nothing keeps the previous umbrella.
+      if (!buildFromEntries(table_, v, work))
+        continue;
+      // Own slots only: no other thread reads or writes them during this phase.
+      std::size_t kept = 0;
+      std::vector<QueueEntry>& entries = work.entries;
+      // Mark the new umbrella in the entries (umbrella holds ascending positions).
+      bool differs = false;
+      for (std::size_t position = 0; position < entries.size(); ++position) {
+        const bool in_new = kept < work.umbrella.size() && work.umbrella[kept] == position;
+        if (in_new)
+          ++kept;
+        const std::uint8_t value = in_new ? 1 : 0;
+        if (in_umbrella_[entries[position].slot] != value) {
+          in_umbrella_[entries[position].slot] = value;
+          differs = true;
+        }
+      }
+      changed[i] = differs ? 1 : 0;
+    }
+  }
+  std::vector<std::uint32_t> changed_points;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (changed[i])
+      changed_points.push_back(points[i]);
+  return changed_points;
+}
+
+std::vector<std::uint32_t>
+UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points)
+{
+  // Triangles whose absolute index changed.
+  std::vector<std::uint32_t> changed_triangles;
+  for (const std::uint32_t v : changed_points)
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+         ++s) {
+      const std::uint32_t t = table_.vertex_triangles[s];
+      if (indices_.refreshAbsolute(table_, in_umbrella_, t))
+        changed_triangles.push_back(t);
+    }
+
+  // Their edges' maxima, then the neighbouring index of every triangle on those edges.
+  std::vector<std::uint32_t> edges;
+  edges.reserve(3 * changed_triangles.size());
+  for (const std::uint32_t t : changed_triangles)
+    for (int j = 0; j < 3; ++j)
+      edges.push_back(table_.triangle_edges[3 * t + j]);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::uint32_t> input_changed = changed_triangles;
+  for (const std::uint32_t e : edges)
+    indices_.refreshEdge(table_, e);
+  for (const std::uint32_t e : edges)
+    for (std::uint32_t i = table_.edge_offsets[e]; i < table_.edge_offsets[e + 1]; ++i) {
+      const std::uint32_t t = table_.edge_triangles[i];
+      if (indices_.refreshNeighbouring(table_, t))
+        input_changed.push_back(t);
+    }
+
+  // Points that see a changed index: their matched state may change, and if unmatched
+  // their removal queue did.
+  std::vector<std::uint32_t> points;
+  points.reserve(3 * input_changed.size());
+  for (const std::uint32_t t : input_changed)
+    for (int k = 0; k < 3; ++k)
+      points.push_back(table_.corners[3 * t + k]);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  std::vector<std::uint32_t> to_rebuild;
+  for (const std::uint32_t v : points) {
+    const std::uint8_t now = isFullyMatched(v) ? 1 : 0;
+    matched_count_ = matched_count_ - matched_[v] + now;
+    matched_[v] = now;
+    if (!now)
+      to_rebuild.push_back(v);
+  }
+  return to_rebuild;
+}
+
+std::vector<std::vector<std::uint32_t>>
+UmbrellaMatching::colourClasses(const std::vector<std::uint32_t>& points)
+{
+  // Greedy colouring of the Delaunay neighbour graph restricted to \a points, in
+  // ascending point order: deterministic, and no two neighbours share a class.
+  colour_.resize(table_.vertex_count, kNoColour);
+  std::vector<std::vector<std::uint32_t>> classes;
+  std::vector<std::uint8_t> taken;
+  for (const std::uint32_t v : points) {
+    taken.assign(classes.size() + 1, 0);
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+         ++s) {
+      const std::uint32_t* c = &table_.corners[3 * table_.vertex_triangles[s]];
+      for (int k = 0; k < 3; ++k)
+        if (c[k] != v && colour_[c[k]] != kNoColour)
+          taken[colour_[c[k]]] = 1;
+    }
+    std::uint32_t colour = 0;
+    while (taken[colour])
+      ++colour;
+    if (colour == classes.size())
+      classes.emplace_back();
+    classes[colour].push_back(v);
+    colour_[v] = colour;
+  }
+  for (const std::uint32_t v : points)
+    colour_[v] = kNoColour;
+  return classes;
+}
+
+void
+UmbrellaMatching::iterate(int maximum_iterations,
+                          Schedule schedule,
+                          unsigned int threads)
+{
+  const std::uint32_t n = table_.vertex_count;
+  std::vector<std::uint32_t> to_rebuild;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!matched_[v])
+      to_rebuild.push_back(v);
+
+  std::size_t best_matched = matched_count_;
+  int iterations_without_growth = 0;
+  std::vector<std::uint8_t> pending(n, 0);
+  while (true) {
+    if (matched_count_ == n) {
+      stop_reason = StopReason::all_matched;
+      break;
+    }
+    if (iterations >= maximum_iterations) {
+      stop_reason = StopReason::iteration_cap;
+      break;
+    }
+    if (to_rebuild.empty()) {
+      stop_reason = StopReason::no_change;
+      break;
+    }
+    std::vector<std::vector<std::uint32_t>> classes;
+    if (schedule == Schedule::jacobi)
+      classes.push_back(to_rebuild);
+    else
+      classes = colourClasses(to_rebuild);
+    // Each class is rebuilt from one snapshot, then the indices are brought up to date
+    // before the next (Jacobi: one class of all points).
+    bool any_change = false;
+    std::vector<std::uint32_t> next;
+    for (const std::vector<std::uint32_t>& points : classes) {
+      const std::vector<std::uint32_t> changed_points = rebuild(points, threads);
+      rebuilt_umbrellas += points.size();
+      any_change = any_change || !changed_points.empty();
+      for (const std::uint32_t v : propagate(changed_points))
+        if (!pending[v]) {
+          pending[v] = 1;
+          next.push_back(v);
+        }
+    }
+    ++iterations;
+    to_rebuild.clear();
+    std::sort(next.begin(), next.end());
+    for (const std::uint32_t v : next) {
+      pending[v] = 0;
+      if (!matched_[v])
+        to_rebuild.push_back(v);
+    }
+    matched_per_iteration.push_back(matched_count_);
+    if (!any_change) {
+      stop_reason = StopReason::no_change;
+      break;
+    }
+    if (matched_count_ > best_matched) {
+      best_matched = matched_count_;
+      iterations_without_growth = 0;
+    }
+    else if (++iterations_without_growth >= kStallIterations) {
+      stop_reason = StopReason::no_progress;
+      break;
+    }
+  }
+}
+
+std::vector<std::uint32_t>
+UmbrellaMatching::fullyMatchedTriangles() const
+{
+  std::vector<std::uint32_t> result;
+  for (std::size_t t = 0; t < table_.triangleCount(); ++t)
+    if (indices_.absolute(static_cast<std::uint32_t>(t)) == 3)
+      result.push_back(static_cast<std::uint32_t>(t));
+  return result;
+}
+
+} // namespace pcl_ufm

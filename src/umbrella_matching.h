@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "matching_indices.h"
+#include "triangle_table.h"
+
+#include <pcl_ufm/parameters.h>
+#include <pcl_ufm/statistics.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** The umbrellas of all points and the matching loop over them (../ALGORITHM.md
+ * sections 4, 6, 7): initial umbrellas by size, then Jacobi iterations that rebuild the
+ * umbrella of every point that is not fully matched, with the four-level removal queue,
+ * from one snapshot of the indices. Work per iteration follows what changed: only points
+ * whose triangles' indices changed are looked at again. */
+class UmbrellaMatching {
+ public:
+  explicit UmbrellaMatching(const TriangleTable& table);
+
+  /** First umbrella at every point from \a candidates, largest triangle removed first;
+   * computes all indices. \a threads >= 1. */
+  void
+  buildInitialUmbrellas(InitialCandidates candidates, unsigned int threads);
+
+  /** Level 2 of the removal queue: the paper removes the triangles the point did NOT
+   * pick first (ascending M_f(v)); yielding removes its own picks first, so that at
+   * equal M_f a point gives way to its neighbours (../ALGORITHM.md section 7). */
+  void
+  setYieldOwnPicks(bool yield)
+  {
+    yield_own_picks_ = yield;
+  }
+
+  /** Runs the matching loop until a stop rule holds. */
+  void
+  iterate(int maximum_iterations, Schedule schedule, unsigned int threads);
+
+  /** in_umbrella[s]: triangle vertex_triangles[s] is in the umbrella of its vertex. */
+  const std::vector<std::uint8_t>&
+  inUmbrella() const
+  {
+    return in_umbrella_;
+  }
+  const MatchingIndices&
+  indices() const
+  {
+    return indices_;
+  }
+  /** 1 when the point's umbrella is non-empty and every triangle of it has M_f = 3. */
+  const std::vector<std::uint8_t>&
+  matched() const
+  {
+    return matched_;
+  }
+  std::size_t
+  matchedCount() const
+  {
+    return matched_count_;
+  }
+  /** Triangles with M_f = 3, ascending. */
+  std::vector<std::uint32_t>
+  fullyMatchedTriangles() const;
+
+  // What the run did, for the statistics.
+  int iterations = 0;
+  StopReason stop_reason = StopReason::not_run;
+  std::vector<std::size_t> matched_per_iteration;
+  std::size_t rebuilt_umbrellas = 0;
+  std::size_t initial_fallback_points = 0;
+  std::size_t umbrella_less_points = 0;
+
+ private:
+  /** Rebuilds the umbrellas of \a points from the current indices (read only), writing
+   * each point's own slots; returns the points whose umbrella changed, ascending. */
+  std::vector<std::uint32_t>
+  rebuild(const std::vector<std::uint32_t>& points, unsigned int threads);
+  /** Brings the indices up to date after \a changed_points changed their umbrellas and
+   * returns the unmatched points whose inputs changed (the next ones to rebuild). */
+  std::vector<std::uint32_t>
+  propagate(const std::vector<std::uint32_t>& changed_points);
+  bool
+  isFullyMatched(std::uint32_t v) const;
+  /** Splits \a points into classes without two Delaunay neighbours in one class. */
+  std::vector<std::vector<std::uint32_t>>
+  colourClasses(const std::vector<std::uint32_t>& points);
+
+  static constexpr std::uint32_t kNoColour = 0xffffffffu;
+
+  const TriangleTable& table_;
+  std::vector<std::uint8_t> in_umbrella_;
+  MatchingIndices indices_;
+  std::vector<std::uint8_t> matched_;
+  std::size_t matched_count_ = 0;
+  bool yield_own_picks_ = false;
+  std::vector<std::uint32_t> colour_; ///< scratch of colourClasses, kNoColour between
+};
+
+} // namespace pcl_ufm

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The command-line tools: reports, exit codes, messages, every output format.
+set -u
+work=$1
+mkdir -p "$work"
+cd "$work" || exit 1
+failures=0
+check() { # description, then a command that must succeed
+  local what=$1; shift
+  if "$@"; then echo "ok: $what"; else echo "FAILED: $what"; failures=$((failures + 1)); fi
+}
+
+"$UFM_GENERATE" cloud.xyz -shape torus -points 4000 -seed 3 > generate.txt
+check "generator exits 0" test $? -eq 0
+check "generator wrote 4000 lines" test "$(wc -l < cloud.xyz)" -eq 4000
+
+"$UFM_RECONSTRUCT" cloud.xyz mesh.ply > report.txt 2> err.txt
+check "reconstruct exits 0" test $? -eq 0
+for key in "points" "triangles" "matching percentage" "iterations" "unmatched points" \
+           "time delaunay s" "time total s" "watertight" "genus"; do
+  check "report has '$key'" grep -q "^$key: " report.txt
+done
+check "report: 4000 points" grep -qx "points: 4000" report.txt
+check "report: watertight" grep -qx "watertight: yes" report.txt
+check "report: genus 1" grep -qx "genus: 1" report.txt
+check "report: 8000 triangles" grep -qx "triangles: 8000" report.txt
+check "mesh file written" test -s mesh.ply
+
+for ext in obj vtk stl off; do
+  "$UFM_RECONSTRUCT" cloud.xyz "mesh.$ext" -threads 1 > /dev/null 2>&1
+  check "writes .$ext" test $? -eq 0 -a -s "mesh.$ext"
+done
+
+"$UFM_RECONSTRUCT" -h > help.txt
+check "-h exits 0" test $? -eq 0
+check "-h documents -max_iterations" grep -q "max_iterations" help.txt
+
+"$UFM_RECONSTRUCT" missing.xyz out.ply > /dev/null 2> err.txt
+check "missing input fails" test $? -ne 0
+check "missing input message" grep -q "missing.xyz" err.txt
+
+"$UFM_RECONSTRUCT" cloud.xyz out.unknown > /dev/null 2> err.txt
+check "unknown output extension fails" test $? -ne 0
+check "unknown extension message" grep -q "extension" err.txt
+
+printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 3 0\n' > flat.xyz
+"$UFM_RECONSTRUCT" flat.xyz out.ply > /dev/null 2> err.txt
+check "coplanar cloud exits 2" test $? -eq 2
+check "coplanar message" grep -q "coplanar" err.txt
+
+printf '0 0 0\nnot a number\n' > garbage.xyz
+"$UFM_RECONSTRUCT" garbage.xyz out.ply > /dev/null 2> err.txt
+code=$?
+check "garbage input is a file error (exit 1)" test $code -eq 1
+check "garbage input message names the file" grep -q "garbage.xyz" err.txt
+
+"$UFM_RECONSTRUCT" cloud.xyz out.ply -schedule nonsense > /dev/null 2> err.txt
+check "bad option value fails" test $? -ne 0
+
+"$UFM_RECONSTRUCT" cloud.xyz paper.ply -paper > paper.txt 2>&1
+check "-paper runs" test $? -eq 0
+
+echo "$failures failed"
+test "$failures" -eq 0

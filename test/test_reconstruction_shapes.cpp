@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End to end on random samplings of shapes whose topology is known.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using pcl_ufm::samples::Shape;
+namespace t = pcl_ufm::test;
+
+struct ShapeCase {
+  Shape shape;
+  std::size_t points;
+  double noise; ///< fraction of the mean spacing
+  std::uint32_t seed;
+};
+
+std::string
+caseName(const ::testing::TestParamInfo<ShapeCase>& info)
+{
+  std::string name = pcl_ufm::samples::shapeName(info.param.shape) + "_" +
+                     std::to_string(info.param.points) + "_noise" +
+                     std::to_string(static_cast<int>(info.param.noise * 1000)) + "_seed" +
+                     std::to_string(info.param.seed);
+  for (char& c : name)
+    if (c == '-')
+      c = '_';
+  return name;
+}
+
+class ClosedShape : public ::testing::TestWithParam<ShapeCase> {};
+
+TEST_P(ClosedShape, WatertightManifoldDelaunayOrientedWithTheRightGenus)
+{
+  const ShapeCase& c = GetParam();
+  const std::vector<float> xyz = t::sampleCoordinates(c.shape, c.points, c.noise, c.seed);
+  ASSERT_EQ(xyz.size(), 3 * c.points);
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+
+  const auto topology = pcl_ufm::computeMeshTopology(triangles, c.points);
+  EXPECT_EQ(topology.unused_vertices, 0u);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(topology.non_manifold_vertices, 0u);
+  EXPECT_EQ(topology.boundary_edges, 0u);
+  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(topology.connected_components, 1u);
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(topology.genus, pcl_ufm::samples::shapeGenus(c.shape));
+  // A closed triangulated surface of genus g on n vertices has 2n + 4(g - 1) faces.
+  EXPECT_EQ(static_cast<long>(triangles.size()),
+            2 * static_cast<long>(c.points) +
+                4 * (pcl_ufm::samples::shapeGenus(c.shape) - 1));
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+  EXPECT_EQ(statistics.triangles, triangles.size());
+  EXPECT_EQ(statistics.orientation_conflicts, 0u);
+  EXPECT_EQ(statistics.usable_points, c.points);
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RandomSamplings,
+    ClosedShape,
+    ::testing::Values(ShapeCase{Shape::sphere, 4000, 0.0, 1},
+                      ShapeCase{Shape::sphere, 4000, 0.02, 2},
+                      ShapeCase{Shape::ellipsoid, 4000, 0.0, 3},
+                      ShapeCase{Shape::torus, 8000, 0.0, 1},
+                      ShapeCase{Shape::torus, 8000, 0.02, 2},
+                      ShapeCase{Shape::double_torus, 8000, 0.0, 1},
+                      ShapeCase{Shape::double_torus, 8000, 0.02, 2},
+                      ShapeCase{Shape::bumpy_sphere, 6000, 0.02, 1},
+                      ShapeCase{Shape::pebble_with_hole, 10000, 0.02, 1}),
+    caseName);
+
+TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)
+{
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 3000, 0.0, 5);
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  EXPECT_DOUBLE_EQ(statistics.matching_percentage, 100.0);
+  EXPECT_EQ(statistics.stop_reason, pcl_ufm::StopReason::all_matched);
+  EXPECT_EQ(triangles.size(), 2u * 3000u - 4u);
+  EXPECT_EQ(statistics.closed_regions, 0u);
+}
+
+TEST(ReconstructionShapes, NonConvexNoisyShapeNeedsTheIteration)
+{
+  // Bumps and dents with noise: the initial umbrellas do not agree everywhere, and the
+  // iteration must change umbrellas to match more points.
+  const std::vector<float> xyz =
+      t::sampleCoordinates(Shape::bumpy_sphere, 6000, 0.02, 1);
+  pcl_ufm::Parameters parameters;
+  parameters.close_holes = false;
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, parameters, statistics);
+  ASSERT_GE(statistics.matched_per_iteration.size(), 2u);
+  EXPECT_LT(statistics.matched_per_iteration.front(), 6000u);
+  EXPECT_GT(statistics.iterations, 0);
+  EXPECT_GT(statistics.rebuilt_umbrellas, 0u);
+  EXPECT_GT(statistics.matched_per_iteration.back(),
+            statistics.matched_per_iteration.front());
+  // Without closing, what is output is still manifold and Delaunay.
+  const auto topology = pcl_ufm::computeMeshTopology(triangles, 6000);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+}
+
+TEST(ReconstructionShapes, PaperRulesStillGiveAManifoldMesh)
+{
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::torus, 6000, 0.05, 4);
+  pcl_ufm::Parameters paper;
+  paper.schedule = pcl_ufm::Schedule::jacobi;
+  paper.yield_to_neighbours = false;
+  paper.close_holes = false;
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, paper, statistics);
+  ASSERT_FALSE(statistics.failed());
+  const auto topology = pcl_ufm::computeMeshTopology(triangles, 6000);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+  EXPECT_GT(statistics.matching_percentage, 80.0);
+  EXPECT_EQ(statistics.matched_points + statistics.unmatched_points, 6000u);
+}
+
+TEST(ReconstructionShapes, AllDelaunayInitialCandidatesConvergeLess)
+{
+  // Without the Gabriel reduction the first umbrellas pick large interior triangles
+  // (../ALGORITHM.md section 7 measured 29.9% against 46.5% on a scan); the mesh is
+  // still manifold and Delaunay, only less complete.
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::ellipsoid, 3000, 0.0, 6);
+  pcl_ufm::Parameters parameters;
+  pcl_ufm::ReconstructionStatistics gabriel, all;
+  t::reconstruct(xyz, parameters, gabriel);
+  parameters.initial_candidates = pcl_ufm::InitialCandidates::all_delaunay;
+  const auto triangles = t::reconstruct(xyz, parameters, all);
+  EXPECT_LT(all.matching_percentage, gabriel.matching_percentage);
+  EXPECT_DOUBLE_EQ(gabriel.matching_percentage, 100.0);
+  const auto topology = pcl_ufm::computeMeshTopology(triangles, 3000);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+}
+
+} // namespace

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Helpers shared by the tests: synthetic clouds, the invariants every mesh must meet.
+#pragma once
+
+#include "support/synthetic_shapes.h"
+
+#include <pcl_ufm/mesh_topology.h>
+#include <pcl_ufm/reconstruct_surface.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_ufm {
+namespace test {
+
+/** x y z floats of a sampled shape. */
+std::vector<float>
+sampleCoordinates(samples::Shape shape,
+                  std::size_t points,
+                  double noise,
+                  std::uint32_t seed,
+                  double minimum_distance = 0.3);
+
+/** View of a flat x y z float array. */
+PointView
+viewOf(const std::vector<float>& xyz);
+
+/** Runs reconstructSurface on a flat array with \a parameters. */
+std::vector<Triangle>
+reconstruct(const std::vector<float>& xyz,
+            const Parameters& parameters,
+            ReconstructionStatistics& statistics);
+
+/** Number of \a triangles that are not faces of the Delaunay triangulation of \a xyz. */
+std::size_t
+countNonDelaunayTriangles(const std::vector<float>& xyz,
+                          const std::vector<Triangle>& triangles);
+
+/** Signed volume enclosed by the (closed, oriented) triangles. */
+double
+signedVolume(const std::vector<float>& xyz, const std::vector<Triangle>& triangles);
+
+/** Triangles with sorted corners, in sorted order: a mesh up to triangle order and
+ * orientation. */
+std::vector<Triangle>
+canonical(std::vector<Triangle> triangles);
+
+} // namespace test
+} // namespace pcl_ufm

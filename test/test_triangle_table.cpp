@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Delaunay extraction and the flat triangle tables.
+#include "delaunay_backend.h"
+#include "triangle_table.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace {
+
+std::vector<double>
+randomPoints(std::size_t count, std::uint32_t seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> xyz(3 * count);
+  for (double& c : xyz)
+    c = unit(random);
+  return xyz;
+}
+
+TEST(DelaunayBackend, TetrahedronHasFourFaces)
+{
+  const std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+  EXPECT_EQ(faces.dimension, 3);
+  EXPECT_EQ(faces.gabriel.size(), 4u);
+  // The three right-angled faces at the origin are Gabriel; the slanted face 123 is
+  // not: the origin lies inside its diametral ball (centre (1/3, 1/3, 1/3)).
+  for (std::size_t t = 0; t < 4; ++t) {
+    const bool slanted = faces.corners[3 * t] == 1;
+    EXPECT_EQ(faces.gabriel[t], slanted ? 0 : 1) << "face " << t;
+  }
+}
+
+TEST(DelaunayBackend, LowDimensionIsReportedNotMeshed)
+{
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  const std::vector<double> planar = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 3, 0};
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(planar, faces, error));
+  EXPECT_EQ(faces.dimension, 2);
+  EXPECT_TRUE(faces.gabriel.empty());
+  const std::vector<double> line = {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3};
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(line, faces, error));
+  EXPECT_EQ(faces.dimension, 1);
+}
+
+TEST(TriangleTable, CanonicalAndConsistent)
+{
+  const std::vector<double> xyz = randomPoints(500, 7);
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error));
+  const std::size_t count = faces.gabriel.size();
+  pcl_ufm::TriangleTable table;
+  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  ASSERT_EQ(table.triangleCount(), count);
+  ASSERT_EQ(table.vertex_count, 500u);
+
+  // Lexicographic order of ascending triples, no duplicates.
+  for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t* c = &table.corners[3 * t];
+    EXPECT_LT(c[0], c[1]);
+    EXPECT_LT(c[1], c[2]);
+    if (t > 0) {
+      EXPECT_TRUE(std::lexicographical_compare(&table.corners[3 * t - 3],
+                                               &table.corners[3 * t],
+                                               c,
+                                               c + 3));
+    }
+  }
+  // Slots: each triangle appears at each corner, where triangle_slots says.
+  for (std::size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = table.corners[3 * t + k];
+      const std::uint32_t slot = table.triangle_slots[3 * t + k];
+      EXPECT_GE(slot, table.vertex_offsets[v]);
+      EXPECT_LT(slot, table.vertex_offsets[v + 1]);
+      EXPECT_EQ(table.vertex_triangles[slot], t);
+    }
+  // Edges: each side's edge has the side's endpoints and lists the triangle.
+  for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t* c = &table.corners[3 * t];
+    const std::uint32_t ends[3][2] = {{c[0], c[1]}, {c[0], c[2]}, {c[1], c[2]}};
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t e = table.triangle_edges[3 * t + j];
+      EXPECT_EQ(table.edge_vertices[2 * e], ends[j][0]);
+      EXPECT_EQ(table.edge_vertices[2 * e + 1], ends[j][1]);
+      const auto begin = table.edge_triangles.begin() + table.edge_offsets[e];
+      const auto end = table.edge_triangles.begin() + table.edge_offsets[e + 1];
+      EXPECT_TRUE(std::is_sorted(begin, end));
+      EXPECT_TRUE(std::binary_search(begin, end, static_cast<std::uint32_t>(t)));
+      // Interior Delaunay edges have at least 3 triangles; hull edges at least 2.
+      EXPECT_GE(end - begin, 2);
+    }
+  }
+}
+
+TEST(TriangleTable, CircumcircleDiameter)
+{
+  // Right triangle: the hypotenuse is a diameter.
+  const double p[3] = {0, 0, 0}, q[3] = {3, 0, 0}, r[3] = {0, 4, 0};
+  EXPECT_NEAR(pcl_ufm::circumcircleDiameter(p, q, r), 5.0, 1e-6);
+  // Equilateral with side 1: 2R = 2 / sqrt(3).
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0.5, std::sqrt(3.0) / 2, 0};
+  EXPECT_NEAR(pcl_ufm::circumcircleDiameter(a, b, c), 2.0 / std::sqrt(3.0), 1e-6);
+  const double d[3] = {2, 0, 0};
+  EXPECT_TRUE(std::isinf(pcl_ufm::circumcircleDiameter(a, b, d)));
+}
+
+} // namespace
