@@ -16,6 +16,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(BUILD_SHARED_LIBS "Build pcl_ufm as a shared library" ON)
 option(PCL_UFM_BUILD_SAMPLES "Build the sample executables" ON)
 option(PCL_UFM_BUILD_TESTS "Build the unit tests" ON)
+option(PCL_UFM_BUILD_BENCHMARKS "Build the benchmark executables" OFF)
 
 include(GNUInstallDirs)
 
@@ -28,6 +29,9 @@ else()
   find_package(PCL 1.10 REQUIRED COMPONENTS ${PCL_UFM_PCL_COMPONENTS})
 endif()
 find_package(CGAL REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# FLANN (the point normals' k-d tree) is used through its headers only.
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_package(OpenMP)
 
 set(PCL_UFM_WARNINGS -Wall -Wextra)
@@ -39,17 +43,21 @@ add_library(pcl_ufm_core OBJECT
   src/triangle_table.cpp
   src/umbrella_builder.cpp
   src/matching_indices.cpp
+  src/point_normals.cpp
+  src/geometric_index.cpp
   src/umbrella_matching.cpp
   src/orientation.cpp
   src/hole_closing.cpp
   src/reconstruct_surface.cpp
+  src/mesh_quality.cpp
   src/mesh_topology.cpp)
 target_include_directories(pcl_ufm_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(pcl_ufm_core PRIVATE ${PCL_UFM_WARNINGS})
 target_compile_definitions(pcl_ufm_core PRIVATE PCL_UFM_BUILDING_LIBRARY)
-target_link_libraries(pcl_ufm_core PRIVATE CGAL::CGAL)
+target_include_directories(pcl_ufm_core SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
+target_link_libraries(pcl_ufm_core PRIVATE CGAL::CGAL Eigen3::Eigen)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_ufm_core PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -21,3 +21,15 @@ install(TARGETS ufm_reconstruct ufm_generate_cloud RUNTIME DESTINATION ${CMAKE_I
 # Installed tools find the installed library next to them.
 set_target_properties(ufm_reconstruct ufm_generate_cloud PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Quality figures of any mesh against its points (issue 3).
+add_executable(ufm_mesh_quality ufm_mesh_quality.cpp)
+target_compile_options(ufm_mesh_quality PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_mesh_quality PRIVATE pcl_ufm pcl_ufm_sample_support)
+install(TARGETS ufm_mesh_quality RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(ufm_mesh_quality PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+if(PCL_UFM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

@@ -3,7 +3,7 @@
 #include "support/mesh_io.h"
 #include "support/point_cloud_io.h"
 
-#include <pcl_ufm/mesh_topology.h>
+#include <pcl_ufm/mesh_quality.h>
 #include <pcl_ufm/umbrella_facet_matching.h>
 
 #include <pcl/common/io.h>
@@ -36,7 +36,13 @@ printHelp(const char* program)
       "                      first; 0: the paper's order (default 1)\n"
       "  -close 0|1          1: close what the matching left open with Delaunay\n"
       "                      triangles, so that the mesh is watertight (default 1)\n"
+      "  -geometric 0|1      1: the geometric index (agreement of a triangle with the\n"
+      "                      local surface normals) as a queue level above size\n"
+      "                      (default 1)\n"
       "  -paper              the paper's rules: -schedule jacobi -yield 0 -close 0\n"
+      "                      -geometric 0\n"
+      "  -quality 0|1        1: report self-intersections and creased edges of the\n"
+      "                      mesh too (default 1)\n"
       "  -threads N          worker threads, 0 = one per core (default 0); the mesh\n"
       "                      does not depend on it\n"
       "  -h                  this help\n"
@@ -48,7 +54,8 @@ printHelp(const char* program)
 /** The report: what the run did and what the mesh is. */
 void
 printReport(const pcl_ufm::ReconstructionStatistics& s,
-            const pcl_ufm::MeshTopology& topology,
+            const pcl_ufm::MeshQuality& topology,
+            bool with_geometry,
             std::size_t points,
             double seconds_read,
             double seconds_write)
@@ -79,6 +86,13 @@ printReport(const pcl_ufm::ReconstructionStatistics& s,
   std::printf("non-manifold edges: %zu\n", topology.non_manifold_edges);
   std::printf("non-manifold vertices: %zu\n", topology.non_manifold_vertices);
   std::printf("connected components: %zu\n", topology.connected_components);
+  if (with_geometry) {
+    std::printf("small boundary loops: %zu\n", topology.small_boundary_loops);
+    std::printf("small components: %zu\n", topology.small_components);
+    std::printf("self-intersecting face pairs: %zu\n",
+                topology.self_intersecting_face_pairs);
+    std::printf("creased edges: %zu\n", topology.creased_edges);
+  }
   std::printf("unused input points: %zu\n", topology.unused_vertices);
   std::printf("euler characteristic: %ld\n", topology.euler_characteristic);
   if (topology.genus >= 0)
@@ -89,6 +103,7 @@ printReport(const pcl_ufm::ReconstructionStatistics& s,
   std::printf("time preparation s: %.4f\n", s.seconds.preparation);
   std::printf("time delaunay s: %.4f\n", s.seconds.delaunay);
   std::printf("time extraction s: %.4f\n", s.seconds.extraction);
+  std::printf("time geometric index s: %.4f\n", s.seconds.geometric_index);
   std::printf("time initial umbrellas s: %.4f\n", s.seconds.initial_umbrellas);
   std::printf("time iterations s: %.4f\n", s.seconds.iterations);
   std::printf("time closing s: %.4f\n", s.seconds.closing);
@@ -102,6 +117,7 @@ template <typename PointT>
 int
 reconstructAndSave(const typename pcl::PointCloud<PointT>::Ptr& cloud,
                    const pcl_ufm::Parameters& parameters,
+                   bool with_geometry,
                    const std::string& output_path,
                    double seconds_read)
 {
@@ -121,8 +137,20 @@ reconstructAndSave(const typename pcl::PointCloud<PointT>::Ptr& cloud,
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (int k = 0; k < 3; ++k)
       faces[i][k] = mesh.polygons[i].vertices[k];
-  const pcl_ufm::MeshTopology topology =
-      pcl_ufm::computeMeshTopology(faces, cloud->size());
+  // The mesh's own figures: topology always; self-intersections and creases (the
+  // costly part) unless -quality 0.
+  pcl_ufm::MeshQuality topology;
+  if (with_geometry) {
+    pcl_ufm::PointView vertices;
+    vertices.xyz = cloud->empty() ? nullptr : &(*cloud)[0].x;
+    vertices.count = cloud->size();
+    vertices.stride_bytes = sizeof(PointT);
+    topology = pcl_ufm::computeMeshQuality(vertices, faces);
+  }
+  else {
+    static_cast<pcl_ufm::MeshTopology&>(topology) =
+        pcl_ufm::computeMeshTopology(faces, cloud->size());
+  }
 
   pcl::console::TicToc write_timer;
   write_timer.tic();
@@ -131,7 +159,12 @@ reconstructAndSave(const typename pcl::PointCloud<PointT>::Ptr& cloud,
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return 1;
   }
-  printReport(statistics, topology, cloud->size(), seconds_read, write_timer.toc() / 1000.0);
+  printReport(statistics,
+              topology,
+              with_geometry,
+              cloud->size(),
+              seconds_read,
+              write_timer.toc() / 1000.0);
   return 0;
 }
 
@@ -165,19 +198,24 @@ main(int argc, char** argv)
 
   pcl_ufm::Parameters parameters;
   std::string initial = "gabriel", schedule = "coloured";
-  int yield = 1, threads = 0, close = 1;
+  int yield = 1, threads = 0, close = 1, quality = 1;
   pcl::console::parse_argument(argc, argv, "-max_iterations", parameters.maximum_iterations);
   pcl::console::parse_argument(argc, argv, "-initial", initial);
   pcl::console::parse_argument(argc, argv, "-schedule", schedule);
   pcl::console::parse_argument(argc, argv, "-yield", yield);
   pcl::console::parse_argument(argc, argv, "-threads", threads);
   pcl::console::parse_argument(argc, argv, "-close", close);
+  pcl::console::parse_argument(argc, argv, "-quality", quality);
+  int geometric = 1;
+  pcl::console::parse_argument(argc, argv, "-geometric", geometric);
   if (pcl::console::find_switch(argc, argv, "-paper")) {
     schedule = "jacobi";
     yield = 0;
     close = 0;
+    geometric = 0;
   }
-  if (parameters.maximum_iterations < 0 || threads < 0 || (yield != 0 && yield != 1) || (close != 0 && close != 1) ||
+  if (parameters.maximum_iterations < 0 || threads < 0 || (yield != 0 && yield != 1) || (close != 0 && close != 1) || (quality != 0 && quality != 1) ||
+      (geometric != 0 && geometric != 1) ||
       (initial != "gabriel" && initial != "all") ||
       (schedule != "coloured" && schedule != "jacobi")) {
     std::fprintf(stderr, "error: bad option value (see -h)\n");
@@ -190,6 +228,7 @@ main(int argc, char** argv)
       schedule == "jacobi" ? pcl_ufm::Schedule::jacobi : pcl_ufm::Schedule::coloured;
   parameters.yield_to_neighbours = yield == 1;
   parameters.close_holes = close == 1;
+  parameters.geometric_index = geometric == 1;
   parameters.number_of_threads = static_cast<unsigned int>(threads);
 
   pcl::console::TicToc read_timer;
@@ -205,8 +244,10 @@ main(int argc, char** argv)
 
   // Keep the input's fields on the output vertices: normals only where there are some.
   if (has_normals)
-    return reconstructAndSave<pcl::PointNormal>(cloud, parameters, output_path, seconds_read);
+    return reconstructAndSave<pcl::PointNormal>(
+        cloud, parameters, quality == 1, output_path, seconds_read);
   pcl::PointCloud<pcl::PointXYZ>::Ptr positions(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::copyPointCloud(*cloud, *positions);
-  return reconstructAndSave<pcl::PointXYZ>(positions, parameters, output_path, seconds_read);
+  return reconstructAndSave<pcl::PointXYZ>(
+      positions, parameters, quality == 1, output_path, seconds_read);
 }

@@ -575,6 +575,162 @@ isClosedDisc(const TriangleTable& table,
   return isOneCycle(link, ends);
 }
 
+namespace {
+
+/** Closing over one mesh: each cluster of open points solved as one region. */
+class HoleCloser {
+ public:
+  HoleCloser(const TriangleTable& table,
+             const MatchingIndices& indices,
+             std::vector<std::uint8_t>& in_mesh,
+             const ClosingLimits& limits,
+             ClosingReport& report)
+  : table_(table)
+  , in_mesh_(in_mesh)
+  , limits_(limits)
+  , report_(report)
+  , solver_(table, indices, in_mesh, limits)
+  , bad_(table.vertex_count, 0)
+  , mark_(table.vertex_count, 0)
+  {}
+
+  void
+  run()
+  {
+    const std::uint32_t n = table_.vertex_count;
+    std::size_t bad_before = 0;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      bad_[v] = isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
+      bad_before += bad_[v];
+    }
+    // Small closed pieces beside the surface (a tetrahedron's four faces all matched,
+    // say) hold points that the surface needs: their points count as open, so their
+    // triangles are free to go in the region that takes them.
+    const std::vector<std::uint32_t> small = smallComponentPoints(table_, in_mesh_);
+    report_.small_component_points = small.size();
+    for (const std::uint32_t v : small) {
+      bad_before += bad_[v] ? 0 : 1;
+      bad_[v] = 1;
+    }
+    if (bad_before > 0)
+      closeClusters();
+    for (std::uint32_t v = 0; v < n; ++v)
+      report_.unclosed_points += isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
+    report_.small_component_points_left = smallComponentPoints(table_, in_mesh_).size();
+    const std::size_t bad_after =
+        report_.unclosed_points + report_.small_component_points_left;
+    report_.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;
+  }
+
+ private:
+  bool
+  trySolve(const std::vector<std::uint32_t>& region, RegionSolver::Result& result)
+  {
+    report_.largest_region = std::max(report_.largest_region, region.size());
+    std::size_t added = 0, removed = 0;
+    result = solver_.solve(region, added, removed);
+    if (result != RegionSolver::Result::solved)
+      return false;
+    report_.added_triangles += added;
+    report_.removed_triangles += removed;
+    for (const std::uint32_t v : region)
+      bad_[v] = 0;
+    return true;
+  }
+
+  /** Adds to \a region the corners of the triangles at its points: mesh triangles only
+   * (the ring around a hole) or all Delaunay triangles. */
+  void
+  growRegion(std::vector<std::uint32_t>& region, bool mesh_only)
+  {
+    for (const std::uint32_t v : region)
+      mark_[v] = 1;
+    const std::size_t old_size = region.size();
+    for (std::size_t i = 0; i < old_size; ++i) {
+      const std::uint32_t v = region[i];
+      for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+           ++s) {
+        const std::uint32_t t = table_.vertex_triangles[s];
+        if (mesh_only && !in_mesh_[t])
+          continue;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = table_.corners[3 * t + k];
+          if (!mark_[w]) {
+            mark_[w] = 1;
+            region.push_back(w);
+          }
+        }
+      }
+    }
+    for (const std::uint32_t v : region)
+      mark_[v] = 0;
+    std::sort(region.begin(), region.end());
+  }
+
+  /** Each cluster of open points (connected by Delaunay edges) as one region, grown by
+   * rings of mesh neighbours (Delaunay neighbours where it has none). */
+  void
+  closeClusters()
+  {
+    const std::uint32_t n = table_.vertex_count;
+    std::vector<std::uint8_t> seen(n, 0);
+    std::vector<std::uint32_t> region, stack;
+    for (std::uint32_t seed = 0; seed < n; ++seed) {
+      if (!bad_[seed] || seen[seed])
+        continue;
+      region.clear();
+      stack.assign(1, seed);
+      seen[seed] = 1;
+      while (!stack.empty()) {
+        const std::uint32_t v = stack.back();
+        stack.pop_back();
+        region.push_back(v);
+        for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+             ++s)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
+            if (bad_[w] && !seen[w]) {
+              seen[w] = 1;
+              stack.push_back(w);
+            }
+          }
+      }
+      ++report_.regions;
+      std::sort(region.begin(), region.end());
+      bool solved = false;
+      for (int step = 0; step <= limits_.growth_steps; ++step) {
+        RegionSolver::Result result;
+        if (trySolve(region, result)) {
+          solved = true;
+          break;
+        }
+        if (result == RegionSolver::Result::too_large || step == limits_.growth_steps)
+          break;
+        const std::size_t before = region.size();
+        growRegion(region, true);
+        if (region.size() == before)
+          growRegion(region, false);
+        if (region.size() == before)
+          break;
+      }
+      if (solved)
+        ++report_.closed_regions;
+      else
+        ++report_.unclosed_regions;
+    }
+  }
+
+  const TriangleTable& table_;
+  std::vector<std::uint8_t>& in_mesh_;
+  const ClosingLimits& limits_;
+  ClosingReport& report_;
+  RegionSolver solver_;
+  std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
+  std::vector<std::uint8_t> mark_; ///< scratch of growRegion
+};
+
+} // namespace
+
 ClosingReport
 closeHoles(const TriangleTable& table,
            const MatchingIndices& indices,
@@ -582,107 +738,7 @@ closeHoles(const TriangleTable& table,
            const ClosingLimits& limits)
 {
   ClosingReport report;
-  const std::uint32_t n = table.vertex_count;
-  std::vector<std::uint8_t> bad(n, 0);
-  for (std::uint32_t v = 0; v < n; ++v)
-    bad[v] = isClosedDisc(table, in_mesh, v) ? 0 : 1;
-  // Small closed pieces beside the surface (a tetrahedron's four faces all matched,
-  // say) hold points that the surface needs: their points count as open too.
-  const std::vector<std::uint32_t> small = smallComponentPoints(table, in_mesh);
-  for (const std::uint32_t v : small)
-    bad[v] = 1;
-  report.small_component_points = small.size();
-  const std::size_t bad_before = std::count(bad.begin(), bad.end(), 1);
-  if (bad_before == 0)
-    return report;
-
-  RegionSolver solver(table, indices, in_mesh, limits);
-  std::vector<std::uint8_t> seen(n, 0);      // visited by a region's search
-  std::vector<std::uint8_t> in_region(n, 0); // scratch of the growth
-  std::vector<std::uint32_t> region, stack, grown;
-  for (std::uint32_t seed = 0; seed < n; ++seed) {
-    if (!bad[seed] || seen[seed])
-      continue;
-    // The cluster: bad points connected by Delaunay edges.
-    region.clear();
-    stack.assign(1, seed);
-    seen[seed] = 1;
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      region.push_back(v);
-      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
-           ++s)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t w = table.corners[3 * table.vertex_triangles[s] + k];
-          if (bad[w] && !seen[w]) {
-            seen[w] = 1;
-            stack.push_back(w);
-          }
-        }
-    }
-    ++report.regions;
-    std::sort(region.begin(), region.end());
-
-    bool solved = false;
-    for (int step = 0; step <= limits.growth_steps; ++step) {
-      report.largest_region = std::max(report.largest_region, region.size());
-      std::size_t added = 0, removed = 0;
-      const auto result = solver.solve(region, added, removed);
-      if (result == RegionSolver::Result::solved) {
-        report.added_triangles += added;
-        report.removed_triangles += removed;
-        solved = true;
-        break;
-      }
-      if (result == RegionSolver::Result::too_large || step == limits.growth_steps)
-        break;
-      // Grow by one ring: the mesh neighbours, or the Delaunay neighbours where the
-      // region has no mesh around it.
-      for (const std::uint32_t v : region)
-        in_region[v] = 1;
-      grown.clear();
-      for (int pass = 0; pass < 2 && grown.empty(); ++pass)
-        for (const std::uint32_t v : region)
-          for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
-               ++s) {
-            const std::uint32_t t = table.vertex_triangles[s];
-            if (pass == 0 && !in_mesh[t])
-              continue;
-            for (int k = 0; k < 3; ++k) {
-              const std::uint32_t w = table.corners[3 * t + k];
-              if (!in_region[w]) {
-                in_region[w] = 1;
-                grown.push_back(w);
-              }
-            }
-          }
-      for (const std::uint32_t v : region)
-        in_region[v] = 0;
-      for (const std::uint32_t v : grown)
-        in_region[v] = 0;
-      if (grown.empty())
-        break;
-      region.insert(region.end(), grown.begin(), grown.end());
-      std::sort(region.begin(), region.end());
-    }
-    if (solved) {
-      ++report.closed_regions;
-      for (const std::uint32_t v : region) {
-        bad[v] = 0;
-        seen[v] = 1;
-      }
-    }
-    else {
-      ++report.unclosed_regions;
-    }
-  }
-
-  for (std::uint32_t v = 0; v < n; ++v)
-    report.unclosed_points += isClosedDisc(table, in_mesh, v) ? 0 : 1;
-  report.small_component_points_left = smallComponentPoints(table, in_mesh).size();
-  const std::size_t bad_after = report.unclosed_points + report.small_component_points_left;
-  report.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;
+  HoleCloser(table, indices, in_mesh, limits, report).run();
   return report;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <pcl_ufm/mesh_topology.h>
 
+#include "disjoint_sets.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -8,31 +10,6 @@ namespace pcl_ufm {
 
 namespace {
 
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t count) : parent_(count)
-  {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  std::size_t
-  find(std::size_t x)
-  {
-    while (parent_[x] != x)
-      x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void
-  join(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-      parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 /** One face side: undirected edge key, the face, and whether it runs low -> high. */
 struct Side {

@@ -2,8 +2,10 @@
 #include <pcl_ufm/reconstruct_surface.h>
 
 #include "delaunay_backend.h"
+#include "geometric_index.h"
 #include "hole_closing.h"
 #include "orientation.h"
+#include "point_normals.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
 #include "usable_points.h"
@@ -96,7 +98,16 @@ runPipeline(const PointView& points,
   buildTriangleTable(faces, usable.xyz, table);
   statistics.seconds.extraction = stage.lap();
 
+  std::vector<std::uint8_t> geometric;
+  if (parameters.geometric_index) {
+    geometric = computeGeometricIndex(table, usable.xyz,
+                                      computePointNormals(usable.xyz, threads));
+    statistics.seconds.geometric_index = stage.lap();
+  }
+
   UmbrellaMatching matching(table);
+  if (parameters.geometric_index)
+    matching.setGeometricIndex(&geometric);
   matching.buildInitialUmbrellas(parameters.initial_candidates, threads);
   statistics.seconds.initial_umbrellas = stage.lap();
   matching.setYieldOwnPicks(parameters.yield_to_neighbours);

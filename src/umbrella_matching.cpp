@@ -71,6 +71,13 @@ threadCount(unsigned int threads)
 
 UmbrellaMatching::UmbrellaMatching(const TriangleTable& table) : table_(table) {}
 
+std::uint64_t
+UmbrellaMatching::shapeKey(std::uint32_t t) const
+{
+  const std::uint64_t geometric = geometric_index_ ? (*geometric_index_)[t] : 0;
+  return (geometric << 32) | descendingSizeBits(table_.size[t]);
+}
+
 bool
 UmbrellaMatching::isFullyMatched(std::uint32_t v) const
 {
@@ -108,7 +115,7 @@ UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
           const std::uint32_t t = table_.vertex_triangles[s];
           if (attempt == 0 && !table_.gabriel[t])
             continue;
-          work.entries.push_back({descendingSizeBits(table_.size[t]), t, s});
+          work.entries.push_back({shapeKey(t), t, s});
         }
         built = buildFromEntries(table_, v, work);
         if (built) {
@@ -151,15 +158,14 @@ UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int
       const std::uint32_t end = table_.vertex_offsets[v + 1];
       // The four-level removal queue (the paper's Fig. 3), smallest key removed first:
       // M_f ascending, M_f(v) ascending (descending when yielding), M_f(e) ascending,
-      // size descending; ties by triangle number.
+      // [geometric index ascending], size descending; ties by triangle number.
       work.entries.clear();
       for (std::uint32_t s = begin; s < end; ++s) {
         const std::uint32_t t = table_.vertex_triangles[s];
         const std::uint64_t own = yield_own_picks_ ? 1 - in_umbrella_[s] : in_umbrella_[s];
         const std::uint64_t key =
-            (static_cast<std::uint64_t>(indices_.absolute(t)) << 37) | (own << 36) |
-            (static_cast<std::uint64_t>(indices_.neighbouring(t)) << 32) |
-            descendingSizeBits(table_.size[t]);
+            (static_cast<std::uint64_t>(indices_.absolute(t)) << 41) | (own << 40) |
+            (static_cast<std::uint64_t>(indices_.neighbouring(t)) << 36) | shapeKey(t);
         work.entries.push_back({key, t, s});
       }
       // A rebuild that yields nothing keeps the previous umbrella.

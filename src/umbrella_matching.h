@@ -35,6 +35,15 @@ class UmbrellaMatching {
     yield_own_picks_ = yield;
   }
 
+  /** A geometric index per triangle (0..10, low removed first), as a queue level just
+   * above size, in the initial queue and in the iterations; nullptr: none. The vector
+   * must outlive the matching. */
+  void
+  setGeometricIndex(const std::vector<std::uint8_t>* geometric_index)
+  {
+    geometric_index_ = geometric_index;
+  }
+
   /** Runs the matching loop until a stop rule holds. */
   void
   iterate(int maximum_iterations, Schedule schedule, unsigned int threads);
@@ -84,6 +93,9 @@ class UmbrellaMatching {
   propagate(const std::vector<std::uint32_t>& changed_points);
   bool
   isFullyMatched(std::uint32_t v) const;
+  /** The levels below the matching indices: geometric index, then size descending. */
+  std::uint64_t
+  shapeKey(std::uint32_t t) const;
   /** Splits \a points into classes without two Delaunay neighbours in one class. */
   std::vector<std::vector<std::uint32_t>>
   colourClasses(const std::vector<std::uint32_t>& points);
@@ -96,6 +108,7 @@ class UmbrellaMatching {
   std::vector<std::uint8_t> matched_;
   std::size_t matched_count_ = 0;
   bool yield_own_picks_ = false;
+  const std::vector<std::uint8_t>* geometric_index_ = nullptr;
   std::vector<std::uint32_t> colour_; ///< scratch of colourClasses, kNoColour between
 };
 

@@ -14,6 +14,7 @@ set(PCL_UFM_TESTS
   test_matching_indices
   test_triangle_table
   test_mesh_topology
+  test_mesh_quality
   test_reconstruction_shapes
   test_pcl_contract
   test_bad_input
@@ -33,5 +34,6 @@ add_test(NAME cli_tools
   COMMAND ${CMAKE_COMMAND} -E env
     UFM_RECONSTRUCT=$<TARGET_FILE:ufm_reconstruct>
     UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
+    UFM_MESH_QUALITY=$<TARGET_FILE:ufm_mesh_quality>
     bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 set_tests_properties(cli_tools PROPERTIES TIMEOUT 600)

@@ -61,5 +61,41 @@ check "bad option value fails" test $? -ne 0
 "$UFM_RECONSTRUCT" cloud.xyz paper.ply -paper > paper.txt 2>&1
 check "-paper runs" test $? -eq 0
 
+# ufm_mesh_quality: the figures of the mesh reconstructed above, then its errors.
+"$UFM_MESH_QUALITY" cloud.xyz mesh.ply > quality.txt 2> quality_err.txt
+check "mesh quality exits 0" test $? -eq 0
+for key in "faces" "non-manifold edges" "non-manifold vertices" "boundary edges" \
+           "boundary loops" "small boundary loops" "connected components" \
+           "small components" "self-intersecting face pairs" "creased edges" \
+           "unused input points" "watertight" "euler characteristic" "genus" \
+           "point-to-mesh distance max" "point-to-mesh distance mean"; do
+  check "quality has '$key'" grep -q "^$key: " quality.txt
+done
+check "quality: no self-intersecting pair" grep -qx "self-intersecting face pairs: 0" quality.txt
+check "quality: no non-manifold edge" grep -qx "non-manifold edges: 0" quality.txt
+check "quality: watertight" grep -qx "watertight: yes" quality.txt
+check "quality: genus 1" grep -qx "genus: 1" quality.txt
+check "quality: 8000 faces" grep -qx "faces: 8000" quality.txt
+check "quality: every input point used" grep -qx "unused input points: 0" quality.txt
+check "quality: points on the mesh" grep -qx "point-to-mesh distance max: 0" quality.txt
+check "quality: measured by PMP" grep -qx "self-intersection method: polygon mesh" quality.txt
+"$UFM_MESH_QUALITY" cloud.xyz mesh.ply -soup > quality_soup.txt 2>&1
+check "quality -soup: no self-intersecting pair" \
+  grep -qx "self-intersecting face pairs: 0" quality_soup.txt
+"$UFM_MESH_QUALITY" cloud.xyz mesh.off > quality_off.txt 2>&1
+check "quality of .off equals quality of .ply" \
+  diff <(grep -v '^time' quality.txt) <(grep -v '^time' quality_off.txt)
+"$UFM_MESH_QUALITY" -h > quality_help.txt
+check "quality -h exits 0" test $? -eq 0
+check "quality -h documents -crease_angle" grep -q "crease_angle" quality_help.txt
+"$UFM_MESH_QUALITY" cloud.xyz missing.ply > /dev/null 2> err.txt
+check "quality: missing mesh exits 1" test $? -eq 1
+check "quality: missing mesh message" grep -q "missing.ply" err.txt
+"$UFM_MESH_QUALITY" missing.xyz mesh.ply > /dev/null 2> err.txt
+check "quality: missing points exit 1" test $? -eq 1
+check "quality: missing points message" grep -q "missing.xyz" err.txt
+"$UFM_MESH_QUALITY" cloud.xyz mesh.ply -crease_angle 400 > /dev/null 2> err.txt
+check "quality: bad option value exits 1" test $? -eq 1
+
 echo "$failures failed"
 test "$failures" -eq 0

@@ -42,6 +42,12 @@ struct Parameters {
    * Default true. */
   bool yield_to_neighbours = true;
 
+  /** The paper's proposed geometric index as a removal-queue level above size, in the
+   * initial queue and the iterations: triangles whose normal disagrees with the local
+   * surface normals at their corners (a plane fit to each point's 16 nearest
+   * neighbours) are removed first. Default true. */
+  bool geometric_index = true;
+
   /** Close what the matching left open: each cluster of points whose triangles are not
    * one closed disc is re-triangulated with Delaunay triangles as a small exact problem
    * (grown ring by ring where it has no solution), so that the mesh is watertight.

@@ -34,6 +34,7 @@ struct StageTimes {
   double preparation = 0.0;       ///< finite check, duplicate merging, coordinate copy
   double delaunay = 0.0;          ///< CGAL 3D Delaunay construction
   double extraction = 0.0;        ///< triangles, Gabriel tests, adjacency tables
+  double geometric_index = 0.0;   ///< point normals and the triangles' agreement
   double initial_umbrellas = 0.0; ///< first umbrella at every point
   double iterations = 0.0;        ///< the matching loop
   double closing = 0.0;           ///< closing what the matching left open

@@ -881,14 +881,14 @@ saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& err
   else if (!meshVertices(mesh, vertices, problem) ||
            !checkPolygons(mesh, vertices.size(), problem))
     ok = false;
-  else if (extension == ".stl")
-    ok = writeStl(path, vertices, mesh, problem);
-  else if (extension == ".off")
-    ok = writeOff(path, vertices, mesh, problem);
   else if (checkWritable(path, problem)) {
     // 9 significant digits keep float coordinates exact (PCL's default is 5).
     try {
-      if (extension == ".ply")
+      if (extension == ".stl")
+        ok = writeStl(path, vertices, mesh, problem);
+      else if (extension == ".off")
+        ok = writeOff(path, vertices, mesh, problem);
+      else if (extension == ".ply")
         ok = checkWritten(path,
                           "PCL's binary PLY writer",
                           pcl::io::savePLYFileBinary(path, mesh),
@@ -901,7 +901,7 @@ saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& err
             path, "PCL's VTK writer", pcl::io::saveVTKFile(path, mesh, 9), problem);
     }
     catch (const std::exception& exception) {
-      problem = std::string("PCL's writer failed: ") + exception.what();
+      problem = std::string("writing failed: ") + exception.what();
       ok = false;
     }
   }
@@ -921,29 +921,37 @@ loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error)
       extension != ".stl" && extension != ".vtk")
     problem = "unknown mesh extension '" + extension +
               "' (use .ply, .obj, .off, .stl or .vtk)";
-  else if (detail::readFileContents(path, contents, problem)) {
-    if (extension == ".ply")
-      ok = detail::readPly(contents, true, data, problem);
-    else if (extension == ".obj")
-      ok = readObj(contents, data, problem);
-    else if (extension == ".off")
-      ok = readOff(contents, data, problem);
-    else if (extension == ".stl")
-      ok = readStl(contents, data, problem);
-    else
-      ok = readVtk(contents, data, problem);
-    ok = ok && detail::checkTriangleIndices(data, problem);
-    if (ok && data.positions.empty()) {
-      problem = "the file contains no vertices";
+  else {
+    // Allocation is bounded by the file's size, but a big file may still not fit.
+    try {
+      if (detail::readFileContents(path, contents, problem)) {
+        if (extension == ".ply")
+          ok = detail::readPly(contents, true, data, problem);
+        else if (extension == ".obj")
+          ok = readObj(contents, data, problem);
+        else if (extension == ".off")
+          ok = readOff(contents, data, problem);
+        else if (extension == ".stl")
+          ok = readStl(contents, data, problem);
+        else
+          ok = readVtk(contents, data, problem);
+        ok = ok && detail::checkTriangleIndices(data, problem);
+        if (ok && data.positions.empty()) {
+          problem = "the file contains no vertices";
+          ok = false;
+        }
+        if (ok)
+          toPolygonMesh(data, mesh);
+      }
+    }
+    catch (const std::exception& exception) {
+      problem = std::string("reading failed: ") + exception.what();
       ok = false;
     }
   }
-  if (!ok) {
+  if (!ok)
     error = path + ": " + problem;
-    return false;
-  }
-  toPolygonMesh(data, mesh);
-  return true;
+  return ok;
 }
 
 } // namespace samples

@@ -444,15 +444,22 @@ loadPointCloud(const std::string& path,
   bool loaded_has_normals = false;
   std::string problem;
   bool ok = false;
-  if (extension == ".pcd")
-    ok = loadPcd(path, loaded, loaded_has_normals, problem);
-  else if (extension == ".ply")
-    ok = loadPly(path, loaded, loaded_has_normals, problem);
-  else if (extension == ".xyz" || extension == ".txt")
-    ok = loadXyz(path, loaded, loaded_has_normals, problem);
-  else
-    problem = "unknown point cloud extension '" + extension +
-              "' (use .pcd, .ply, .xyz or .txt)";
+  // Allocation is bounded by the file's size, but a big file may still not fit.
+  try {
+    if (extension == ".pcd")
+      ok = loadPcd(path, loaded, loaded_has_normals, problem);
+    else if (extension == ".ply")
+      ok = loadPly(path, loaded, loaded_has_normals, problem);
+    else if (extension == ".xyz" || extension == ".txt")
+      ok = loadXyz(path, loaded, loaded_has_normals, problem);
+    else
+      problem = "unknown point cloud extension '" + extension +
+                "' (use .pcd, .ply, .xyz or .txt)";
+  }
+  catch (const std::exception& exception) {
+    problem = std::string("reading failed: ") + exception.what();
+    ok = false;
+  }
   if (ok && loaded.empty()) {
     problem = "the file contains no points";
     ok = false;

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "point_normals.h"
+
+#include <Eigen/Eigenvalues>
+#include <flann/flann.hpp>
+
+#include <algorithm>
+
+namespace pcl_ufm {
+
+std::vector<float>
+computePointNormals(const std::vector<double>& xyz, unsigned int threads)
+{
+  const std::size_t n = xyz.size() / 3;
+  std::vector<float> normals(3 * n, 0.0f);
+  if (n == 0)
+    return normals;
+  // Centred float coordinates for the tree: precise enough for a neighbourhood.
+  double centre[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      centre[c] += xyz[3 * i + c] / static_cast<double>(n);
+  std::vector<float> points(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      points[3 * i + c] = static_cast<float>(xyz[3 * i + c] - centre[c]);
+  const flann::Matrix<float> dataset(points.data(), n, 3);
+  flann::Index<flann::L2_Simple<float>> index(dataset,
+                                               flann::KDTreeSingleIndexParams(15));
+  index.buildIndex();
+  const int k = static_cast<int>(std::min<std::size_t>(kNormalNeighbours, n));
+
+#pragma omp parallel num_threads(threads == 0 ? 1 : static_cast<int>(threads))
+  {
+    std::vector<int> neighbours(k);
+    std::vector<float> distances(k);
+    flann::SearchParams search(flann::FLANN_CHECKS_UNLIMITED);
+    search.cores = 1;
+#pragma omp for schedule(dynamic, 1024)
+    for (std::int64_t point = 0; point < static_cast<std::int64_t>(n); ++point) {
+      flann::Matrix<float> query(&points[3 * point], 1, 3);
+      flann::Matrix<int> found(neighbours.data(), 1, k);
+      flann::Matrix<float> found_distances(distances.data(), 1, k);
+      index.knnSearch(query, found, found_distances, k, search);
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const int q : neighbours)
+        mean += Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]);
+      mean /= k;
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      for (const int q : neighbours) {
+        const Eigen::Vector3d d =
+            Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]) - mean;
+        covariance += d * d.transpose();
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+      const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+      for (int c = 0; c < 3; ++c)
+        normals[3 * point + c] = static_cast<float>(normal[c]);
+    }
+  }
+  return normals;
+}
+
+} // namespace pcl_ufm
