@@ -97,6 +97,19 @@ class RegionSolver {
  private:
   enum Decision : std::uint8_t { undecided = 0, chosen = 1, excluded = 2 };
 
+  /** UFM preference between free triangles a and b: larger M_f (wanted by more
+   * umbrellas) first, then smaller size, then triangle number. */
+  bool
+  preferred(std::uint32_t a, std::uint32_t b) const
+  {
+    const std::uint32_t ta = free_[a], tb = free_[b];
+    if (indices_.absolute(ta) != indices_.absolute(tb))
+      return indices_.absolute(ta) > indices_.absolute(tb);
+    if (table_.size[ta] != table_.size[tb])
+      return table_.size[ta] < table_.size[tb];
+    return ta < tb;
+  }
+
   bool
   inRegion(std::uint32_t v) const
   {
@@ -157,8 +170,7 @@ class RegionSolver {
       ++count_[e];
     undecided_.assign(edge_count, 0);
 
-    // Edge -> free triangles, each list in UFM preference order: larger M_f (wanted by
-    // more umbrellas) first, then smaller size.
+    // Edge -> free triangles, each list in UFM preference order.
     edge_offsets_.assign(edge_count + 1, 0);
     for (const std::uint32_t e : free_edges_)
       ++edge_offsets_[e + 1];
@@ -170,18 +182,10 @@ class RegionSolver {
         for (int j = 0; j < 3; ++j)
           edge_free_[fill[free_edges_[3 * i + j]]++] = static_cast<std::uint32_t>(i);
     }
-    auto preferred = [&](std::uint32_t a, std::uint32_t b) {
-      const std::uint32_t ta = free_[a], tb = free_[b];
-      if (indices_.absolute(ta) != indices_.absolute(tb))
-        return indices_.absolute(ta) > indices_.absolute(tb);
-      if (table_.size[ta] != table_.size[tb])
-        return table_.size[ta] < table_.size[tb];
-      return ta < tb;
-    };
     for (std::size_t e = 0; e < edge_count; ++e) {
       std::sort(edge_free_.begin() + edge_offsets_[e],
                 edge_free_.begin() + edge_offsets_[e + 1],
-                preferred);
+                [this](std::uint32_t a, std::uint32_t b) { return preferred(a, b); });
       undecided_[e] = edge_offsets_[e + 1] - edge_offsets_[e];
     }
 
@@ -445,12 +449,33 @@ class RegionSolver {
       if (best == kNone || undecided_[e] < undecided_[best] ||
           (undecided_[e] == undecided_[best] && e < best))
         best = e;
-    if (best == kNone)
-      return everyPointIsADisc();
-    if (undecided_[best] == 0)
-      return false;
-    for (std::uint32_t a = edge_offsets_[best]; a < edge_offsets_[best + 1]; ++a) {
-      const std::uint32_t i = edge_free_[a];
+    if (best != kNone) {
+      if (undecided_[best] == 0)
+        return false;
+      return branch(&edge_free_[edge_offsets_[best]], &edge_free_[edge_offsets_[best + 1]]);
+    }
+    // No open edge. A point without any triangle yet (a region with no fixed
+    // triangles, say: a whole small object) seeds a new front from its candidates.
+    for (std::uint32_t p = 0; p < region_.size(); ++p)
+      if (fixed_at_[p] + chosen_at_[p] == 0) {
+        std::vector<std::uint32_t> seeds(&point_free_[point_free_offsets_[p]],
+                                         &point_free_[point_free_offsets_[p + 1]]);
+        std::sort(seeds.begin(), seeds.end(), [this](std::uint32_t a, std::uint32_t b) {
+          return preferred(a, b);
+        });
+        return branch(seeds.data(), seeds.data() + seeds.size());
+      }
+    return everyPointIsADisc();
+  }
+
+  /** Tries each undecided candidate in [begin, end) in turn, excluding it once its
+   * branch failed. The range must not change while the search runs (it does not:
+   * edge lists are fixed, seeds are the caller's). */
+  bool
+  branch(const std::uint32_t* begin, const std::uint32_t* end)
+  {
+    for (const std::uint32_t* candidate = begin; candidate != end; ++candidate) {
+      const std::uint32_t i = *candidate;
       if (decision_[i] != undecided)
         continue;
       const std::size_t mark = trail_.size();

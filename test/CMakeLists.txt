@@ -14,6 +14,7 @@ set(PCL_UFM_TESTS
   test_matching_indices
   test_triangle_table
   test_mesh_topology
+  test_hole_closing
   test_mesh_quality
   test_reconstruction_shapes
   test_pcl_contract

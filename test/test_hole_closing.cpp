@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Closing on meshes with known holes, and tiny clouds that only closing can finish.
+#include "delaunay_backend.h"
+#include "hole_closing.h"
+#include "test_support.h"
+#include "triangle_table.h"
+#include "umbrella_matching.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace t = pcl_ufm::test;
+using pcl_ufm::samples::Shape;
+
+/** A matched mesh of a clean ellipsoid sampling, with the tables it was built on. */
+struct MatchedMesh {
+  std::vector<double> xyz;
+  pcl_ufm::TriangleTable table;
+  std::unique_ptr<pcl_ufm::UmbrellaMatching> matching;
+  std::vector<std::uint8_t> in_mesh;
+
+  explicit MatchedMesh(std::uint32_t seed)
+  {
+    const std::vector<float> points = t::sampleCoordinates(Shape::ellipsoid, 2000, 0.0, seed);
+    xyz.assign(points.begin(), points.end());
+    pcl_ufm::DelaunayFaces faces;
+    std::string error;
+    EXPECT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+    pcl_ufm::buildTriangleTable(faces, xyz, table);
+    matching = std::make_unique<pcl_ufm::UmbrellaMatching>(table);
+    matching->buildInitialUmbrellas(pcl_ufm::InitialCandidates::gabriel_with_fallback, 1);
+    matching->iterate(100, pcl_ufm::Schedule::coloured, 1);
+    in_mesh.assign(table.triangleCount(), 0);
+    for (const std::uint32_t f : matching->fullyMatchedTriangles())
+      in_mesh[f] = 1;
+  }
+
+  std::size_t
+  removeTrianglesAt(std::uint32_t v)
+  {
+    std::size_t removed = 0;
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+      if (in_mesh[table.vertex_triangles[s]]) {
+        in_mesh[table.vertex_triangles[s]] = 0;
+        ++removed;
+      }
+    return removed;
+  }
+
+  pcl_ufm::MeshTopology
+  topology() const
+  {
+    std::vector<pcl_ufm::Triangle> triangles;
+    for (std::size_t f = 0; f < in_mesh.size(); ++f)
+      if (in_mesh[f])
+        triangles.push_back(
+            {table.corners[3 * f], table.corners[3 * f + 1], table.corners[3 * f + 2]});
+    return pcl_ufm::computeMeshTopology(triangles, table.vertex_count);
+  }
+};
+
+TEST(HoleClosing, ClosedMeshIsLeftAsItIs)
+{
+  MatchedMesh mesh(31);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  const auto before = mesh.in_mesh;
+  const auto report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh);
+  EXPECT_EQ(report.regions, 0u);
+  EXPECT_EQ(mesh.in_mesh, before);
+}
+
+TEST(HoleClosing, HolesAroundRemovedFansAreClosedWithDelaunayTriangles)
+{
+  MatchedMesh mesh(32);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  // Three separate holes, and one hole of two adjacent fans.
+  std::size_t removed = 0;
+  for (const std::uint32_t v : {10u, 700u, 1400u})
+    removed += mesh.removeTrianglesAt(v);
+  const std::uint32_t v = 1900;
+  removed += mesh.removeTrianglesAt(v);
+  std::uint32_t a, b;
+  mesh.table.otherCorners(mesh.table.vertex_triangles[mesh.table.vertex_offsets[v]], v, a, b);
+  removed += mesh.removeTrianglesAt(a);
+  EXPECT_FALSE(mesh.topology().watertight);
+
+  const auto report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh);
+  // Holes whose points are Delaunay neighbours form one region: 1 to 4 regions.
+  EXPECT_GE(report.regions, 1u);
+  EXPECT_LE(report.regions, 4u);
+  EXPECT_EQ(report.closed_regions, report.regions);
+  EXPECT_EQ(report.unclosed_points, 0u);
+  EXPECT_GT(report.added_triangles, 0u);
+  const auto topology = mesh.topology();
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(topology.genus, 0);
+  EXPECT_EQ(topology.unused_vertices, 0u);
+  EXPECT_EQ(topology.faces, 2u * 2000u - 4u);
+  for (std::uint32_t p = 0; p < 2000; ++p)
+    EXPECT_TRUE(pcl_ufm::isClosedDisc(mesh.table, mesh.in_mesh, p)) << p;
+}
+
+TEST(HoleClosing, TinyConvexCloudsAreClosed)
+{
+  // Corners of an irregular box, of a perturbed octahedron, and a tetrahedron: too few
+  // neighbours for the umbrellas to agree on their own everywhere.
+  const std::vector<std::vector<float>> clouds = {
+      {0, 0, 0, 1.01f, -0.013f, 0.007f, 0.02f, 0.974f, 0.028f, 1.03f, 0.961f, 0.063f,
+       0.04f, -0.052f, 1.112f, 1.05f, -0.065f, 1.175f, 0.06f, 0.922f, 1.252f, 1.07f,
+       0.909f, 1.343f},
+      {1, 0, 0, -1, 0.01f, 0, 0, 1, 0.02f, 0.03f, -1, 0, 0, 0.02f, 1, 0.01f, 0, -1},
+      {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  const std::size_t expected_faces[3] = {12, 8, 4};
+  for (std::size_t c = 0; c < clouds.size(); ++c) {
+    pcl_ufm::ReconstructionStatistics statistics;
+    const auto triangles = t::reconstruct(clouds[c], pcl_ufm::Parameters(), statistics);
+    const auto topology = pcl_ufm::computeMeshTopology(triangles, clouds[c].size() / 3);
+    EXPECT_TRUE(topology.watertight) << "cloud " << c;
+    EXPECT_EQ(triangles.size(), expected_faces[c]) << "cloud " << c;
+    EXPECT_GT(t::signedVolume(clouds[c], triangles), 0.0) << "cloud " << c;
+  }
+}
+
+} // namespace
