@@ -8,11 +8,14 @@ namespace pcl_ufm {
 std::vector<std::uint8_t>
 computeGeometricIndex(const TriangleTable& table,
                       const std::vector<double>& xyz,
-                      const std::vector<float>& normals)
+                      const std::vector<float>& normals,
+                      unsigned int threads)
 {
   const std::size_t count = table.triangleCount();
   std::vector<std::uint8_t> index(count, 0);
-  for (std::size_t t = 0; t < count; ++t) {
+#pragma omp parallel for schedule(static) num_threads(threads == 0 ? 1 : int(threads))
+  for (std::int64_t triangle = 0; triangle < static_cast<std::int64_t>(count); ++triangle) {
+    const auto t = static_cast<std::size_t>(triangle);
     const std::uint32_t* c = &table.corners[3 * t];
     const double* p = &xyz[3 * c[0]];
     const double* q = &xyz[3 * c[1]];

@@ -16,6 +16,7 @@ namespace pcl_ufm {
 std::vector<std::uint8_t>
 computeGeometricIndex(const TriangleTable& table,
                       const std::vector<double>& xyz,
-                      const std::vector<float>& normals);
+                      const std::vector<float>& normals,
+                      unsigned int threads);
 
 } // namespace pcl_ufm

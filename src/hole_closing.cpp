@@ -587,8 +587,10 @@ isClosedDisc(const TriangleTable& table,
              const std::vector<std::uint8_t>& in_mesh,
              std::uint32_t v)
 {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-  std::vector<std::uint32_t> ends;
+  // Called for every point: keep the scratch.
+  thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  thread_local std::vector<std::uint32_t> ends;
+  link.clear();
   for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
     const std::uint32_t t = table.vertex_triangles[s];
     if (!in_mesh[t])
@@ -639,9 +641,13 @@ class HoleCloser {
     }
     if (bad_before > 0)
       closeClusters();
+    // Only the points of regions change, and solved regions are closed: what stays open
+    // is among the points still marked.
     for (std::uint32_t v = 0; v < n; ++v)
-      report_.unclosed_points += isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
-    report_.small_component_points_left = smallComponentPoints(table_, in_mesh_).size();
+      if (bad_[v])
+        report_.unclosed_points += isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
+    if (report_.regions > 0)
+      report_.small_component_points_left = smallComponentPoints(table_, in_mesh_).size();
     const std::size_t bad_after =
         report_.unclosed_points + report_.small_component_points_left;
     report_.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;

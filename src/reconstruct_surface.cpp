@@ -95,13 +95,13 @@ runPipeline(const PointView& points,
   statistics.delaunay_triangles = faces.gabriel.size();
   for (const std::uint8_t g : faces.gabriel)
     statistics.gabriel_triangles += g;
-  buildTriangleTable(faces, usable.xyz, table);
+  buildTriangleTable(faces, usable.xyz, table, threads);
   statistics.seconds.extraction = stage.lap();
 
   std::vector<std::uint8_t> geometric;
   if (parameters.geometric_index) {
-    geometric = computeGeometricIndex(table, usable.xyz,
-                                      computePointNormals(usable.xyz, threads));
+    geometric = computeGeometricIndex(
+        table, usable.xyz, computePointNormals(usable.xyz, threads), threads);
     statistics.seconds.geometric_index = stage.lap();
   }
 

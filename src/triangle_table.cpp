@@ -33,8 +33,11 @@ circumcircleDiameter(const double* p, const double* q, const double* r)
 void
 buildTriangleTable(DelaunayFaces& faces,
                    const std::vector<double>& xyz,
-                   TriangleTable& table)
+                   TriangleTable& table,
+                   unsigned int threads)
 {
+  if (threads == 0)
+    threads = 1;
   table = TriangleTable();
   const std::uint32_t n = static_cast<std::uint32_t>(xyz.size() / 3);
   const std::size_t triangle_count = faces.gabriel.size();
@@ -52,13 +55,16 @@ buildTriangleTable(DelaunayFaces& faces,
     for (std::size_t t = 0; t < triangle_count; ++t)
       order[fill[faces.corners[3 * t]]++] = static_cast<std::uint32_t>(t);
     const auto& c = faces.corners;
-    for (std::uint32_t v = 0; v < n; ++v)
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+    for (std::int64_t vertex = 0; vertex < static_cast<std::int64_t>(n); ++vertex) {
+      const auto v = static_cast<std::uint32_t>(vertex);
       std::sort(order.begin() + bucket_start[v],
                 order.begin() + bucket_start[v + 1],
                 [&c](std::uint32_t a, std::uint32_t b) {
                   return c[3 * a + 1] != c[3 * b + 1] ? c[3 * a + 1] < c[3 * b + 1]
                                                       : c[3 * a + 2] < c[3 * b + 2];
                 });
+    }
   }
   table.corners.resize(3 * triangle_count);
   table.gabriel.resize(triangle_count);
@@ -127,12 +133,16 @@ buildTriangleTable(DelaunayFaces& faces,
   table.edge_offsets.clear();
   table.edge_vertices.clear();
   std::uint32_t position = 0;
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+  for (std::int64_t a = 0; a < static_cast<std::int64_t>(n); ++a)
+    std::sort(sides.begin() + side_start[a],
+              sides.begin() + side_start[a + 1],
+              [](const Side& x, const Side& y) {
+                return x.upper != y.upper ? x.upper < y.upper : x.triangle < y.triangle;
+              });
   for (std::uint32_t a = 0; a < n; ++a) {
     const auto begin = sides.begin() + side_start[a];
     const auto end = sides.begin() + side_start[a + 1];
-    std::sort(begin, end, [](const Side& x, const Side& y) {
-      return x.upper != y.upper ? x.upper < y.upper : x.triangle < y.triangle;
-    });
     for (auto side = begin; side != end; ++side) {
       if (side == begin || side->upper != (side - 1)->upper) {
         table.edge_offsets.push_back(position);

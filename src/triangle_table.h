@@ -65,11 +65,13 @@ struct TriangleTable {
 };
 
 /** Builds the table from the Delaunay faces (consumed: \a faces is emptied to free
- * memory early) and the point coordinates (3 doubles per point). */
+ * memory early) and the point coordinates (3 doubles per point). The result does not
+ * depend on \a threads. */
 void
 buildTriangleTable(DelaunayFaces& faces,
                    const std::vector<double>& xyz,
-                   TriangleTable& table);
+                   TriangleTable& table,
+                   unsigned int threads = 1);
 
 /** Diameter of the circle through three points (the smallest sphere through them);
  * +inf for collinear points. */

@@ -18,6 +18,9 @@ namespace {
  * taken to oscillate (../ALGORITHM.md section 7). */
 constexpr int kStallIterations = 5;
 
+/** Fewer points than this are rebuilt on one thread. */
+constexpr std::size_t kParallelRebuildPoints = 2048;
+
 /** A candidate triangle with its place in the removal queue. */
 struct QueueEntry {
   std::uint64_t key;      ///< the four levels, packed; smaller is removed first
@@ -148,7 +151,9 @@ std::vector<std::uint32_t>
 UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int threads)
 {
   std::vector<std::uint8_t> changed(points.size(), 0);
-#pragma omp parallel num_threads(threadCount(threads))
+  // Small classes are not worth waking the other threads for.
+  const int workers = points.size() >= kParallelRebuildPoints ? threadCount(threads) : 1;
+#pragma omp parallel num_threads(workers)
   {
     Workspace work;
 #pragma omp for schedule(dynamic, 64)
