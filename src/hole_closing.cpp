@@ -2,6 +2,10 @@
 #include "hole_closing.h"
 
 #include <algorithm>
+
+#ifdef PCL_UFM_HAVE_CADICAL
+#include <cadical.hpp>
+#endif
 #include <numeric>
 
 namespace pcl_ufm {
@@ -82,9 +86,22 @@ class RegionSolver {
     if (build(points)) {
       nodes_ = 0;
       aborted_ = false;
-      if (propagateFixed() && search()) {
-        apply(added, removed);
-        result = Result::solved;
+      if (propagateFixed()) {
+        const std::size_t after_propagation = trail_.size();
+        bool found = free_.size() <= limits_.region_triangles && search();
+#ifdef PCL_UFM_HAVE_CADICAL
+        // Backtracking gave up (no proof that there is no solution), or the region is
+        // too large for it: the same problem as a SAT instance.
+        if (!found && (aborted_ || free_.size() > limits_.region_triangles)) {
+          undo(after_propagation);
+          found = solveBySat();
+        }
+#endif
+        (void)after_propagation;
+        if (found) {
+          apply(added, removed);
+          result = Result::solved;
+        }
       }
     }
     else {
@@ -96,6 +113,201 @@ class RegionSolver {
 
  private:
   enum Decision : std::uint8_t { undecided = 0, chosen = 1, excluded = 2 };
+
+  std::size_t
+  maximumFreeTriangles() const
+  {
+#ifdef PCL_UFM_HAVE_CADICAL
+    return limits_.sat_region_triangles;
+#else
+    return limits_.region_triangles;
+#endif
+  }
+
+#ifdef PCL_UFM_HAVE_CADICAL
+  /** The region as SAT: a variable per undecided free triangle; every region edge in 0
+   * or 2 triangles (exactly one more where one is there already); every point with a
+   * triangle. "One fan per point" is added lazily: where a solution gives a point two
+   * cycles, each cycle is cut (all of it, plus anything else at the point, is
+   * forbidden) and the instance solved again. Decisions default to keeping the
+   * triangles the umbrellas wanted, so solutions stay near the matching. */
+  bool
+  solveBySat()
+  {
+    CaDiCaL::Solver solver;
+    solver.set("quiet", 1); // its progress messages go to stdout otherwise
+    auto variable = [](std::uint32_t i) { return static_cast<int>(i) + 1; };
+    for (std::uint32_t i = 0; i < free_.size(); ++i)
+      if (decision_[i] == excluded) {
+        solver.add(-variable(i));
+        solver.add(0);
+      }
+    std::vector<int> on_edge;
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      on_edge.clear();
+      for (std::uint32_t a = edge_offsets_[e]; a < edge_offsets_[e + 1]; ++a)
+        if (decision_[edge_free_[a]] == undecided)
+          on_edge.push_back(variable(edge_free_[a]));
+      if (count_[e] >= 2) {
+        for (const int x : on_edge) {
+          solver.add(-x);
+          solver.add(0);
+        }
+        continue;
+      }
+      if (count_[e] == 1) {
+        // Exactly one of them.
+        if (on_edge.empty())
+          return false;
+        for (const int x : on_edge)
+          solver.add(x);
+        solver.add(0);
+        for (std::size_t i = 0; i < on_edge.size(); ++i)
+          for (std::size_t j = i + 1; j < on_edge.size(); ++j) {
+            solver.add(-on_edge[i]);
+            solver.add(-on_edge[j]);
+            solver.add(0);
+          }
+        continue;
+      }
+      // None or two: no single one, and never three.
+      for (std::size_t i = 0; i < on_edge.size(); ++i) {
+        solver.add(-on_edge[i]);
+        for (std::size_t j = 0; j < on_edge.size(); ++j)
+          if (j != i)
+            solver.add(on_edge[j]);
+        solver.add(0);
+      }
+      for (std::size_t i = 0; i < on_edge.size(); ++i)
+        for (std::size_t j = i + 1; j < on_edge.size(); ++j)
+          for (std::size_t k = j + 1; k < on_edge.size(); ++k) {
+            solver.add(-on_edge[i]);
+            solver.add(-on_edge[j]);
+            solver.add(-on_edge[k]);
+            solver.add(0);
+          }
+    }
+    std::vector<int> at_point;
+    for (std::uint32_t p = 0; p < region_.size(); ++p)
+      if (fixed_at_[p] == 0) {
+        at_point.clear();
+        for (std::uint32_t i = point_free_offsets_[p]; i < point_free_offsets_[p + 1]; ++i)
+          if (decision_[point_free_[i]] == undecided)
+            at_point.push_back(variable(point_free_[i]));
+        if (at_point.empty())
+          return false;
+        for (const int x : at_point)
+          solver.add(x);
+        solver.add(0);
+      }
+
+    // Phases once every variable exists.
+    for (std::uint32_t i = 0; i < free_.size(); ++i)
+      if (decision_[i] != excluded)
+        solver.phase(indices_.absolute(free_[i]) == 3 ? variable(i) : -variable(i));
+    for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
+      solver.limit("conflicts", static_cast<int>(limits_.sat_conflicts));
+      if (solver.solve() != 10)
+        return false; // unsatisfiable, or out of budget
+      for (std::uint32_t i = 0; i < free_.size(); ++i)
+        if (decision_[i] != excluded)
+          decision_[i] = solver.val(variable(i)) > 0 ? chosen : undecided;
+      if (!cutMultipleFans(solver))
+        return true;
+    }
+    return false;
+  }
+
+  /** Adds cuts for every point whose chosen triangles form more than one cycle; returns
+   * whether there was any. */
+  bool
+  cutMultipleFans(CaDiCaL::Solver& solver)
+  {
+    bool cut = false;
+    std::vector<std::uint32_t> cycle_free, other_free;
+    for (std::uint32_t p = 0; p < region_.size(); ++p) {
+      // The link of p with, per link edge, its free triangle (kNone: fixed).
+      const std::uint32_t v = region_[p];
+      fan_.clear();
+      std::uint32_t a, b;
+      for (std::uint32_t i = point_fixed_offsets_[p]; i < point_fixed_offsets_[p + 1]; ++i) {
+        table_.otherCorners(point_fixed_[i], v, a, b);
+        fan_.push_back({a, b, kNone});
+      }
+      for (std::uint32_t i = point_free_offsets_[p]; i < point_free_offsets_[p + 1]; ++i)
+        if (decision_[point_free_[i]] == chosen) {
+          table_.otherCorners(free_[point_free_[i]], v, a, b);
+          fan_.push_back({a, b, point_free_[i]});
+        }
+      // Walk the cycles (the edge clauses make every link node of degree 2 here).
+      std::vector<char> used(fan_.size(), 0);
+      std::size_t cycles = 0;
+      for (std::size_t start = 0; start < fan_.size(); ++start)
+        if (!used[start]) {
+          ++cycles;
+          std::uint32_t node = fan_[start].b;
+          used[start] = 1;
+          for (bool extended = true; extended;) {
+            extended = false;
+            for (std::size_t i = 0; i < fan_.size(); ++i)
+              if (!used[i] && (fan_[i].a == node || fan_[i].b == node)) {
+                used[i] = 2 + static_cast<char>(cycles % 100);
+                node = fan_[i].a == node ? fan_[i].b : fan_[i].a;
+                extended = true;
+                break;
+              }
+          }
+          fan_[start].cycle = static_cast<std::uint32_t>(cycles);
+          for (std::size_t i = 0; i < fan_.size(); ++i)
+            if (used[i] == 2 + static_cast<char>(cycles % 100))
+              fan_[i].cycle = static_cast<std::uint32_t>(cycles), used[i] = 1;
+        }
+      if (cycles <= 1)
+        continue;
+      cut = true;
+      // For each cycle: if all its free triangles are chosen, no other free triangle at
+      // p may be (its fixed part, if any, then is the whole fan).
+      for (std::uint32_t c = 1; c <= cycles; ++c) {
+        cycle_free.clear();
+        other_free.clear();
+        bool other_fixed = false;
+        for (const FanEdge& edge : fan_) {
+          if (edge.cycle == c) {
+            if (edge.free != kNone)
+              cycle_free.push_back(edge.free);
+          }
+          else if (edge.free == kNone)
+            other_fixed = true;
+        }
+        for (std::uint32_t i = point_free_offsets_[p]; i < point_free_offsets_[p + 1]; ++i) {
+          const std::uint32_t f = point_free_[i];
+          if (decision_[f] != excluded &&
+              std::find(cycle_free.begin(), cycle_free.end(), f) == cycle_free.end())
+            other_free.push_back(f);
+        }
+        if (other_fixed) {
+          for (const std::uint32_t f : cycle_free)
+            solver.add(-(static_cast<int>(f) + 1));
+          solver.add(0);
+        }
+        for (const std::uint32_t g : other_free) {
+          for (const std::uint32_t f : cycle_free)
+            solver.add(-(static_cast<int>(f) + 1));
+          solver.add(-(static_cast<int>(g) + 1));
+          solver.add(0);
+        }
+      }
+    }
+    return cut;
+  }
+
+  struct FanEdge {
+    std::uint32_t a, b;
+    std::uint32_t free;
+    std::uint32_t cycle = 0;
+  };
+  std::vector<FanEdge> fan_;
+#endif
 
   /** UFM preference between free triangles a and b: larger M_f (wanted by more
    * umbrellas) first, then smaller size, then triangle number. */
@@ -140,7 +352,7 @@ class RegionSolver {
           fixed_.push_back(t);
         }
       }
-    if (free_.size() > limits_.region_triangles)
+    if (free_.size() > maximumFreeTriangles())
       return false;
 
     // Local edges: both endpoints in the region.

@@ -29,6 +29,11 @@ struct ClosingLimits {
   std::size_t region_triangles = 4000;  ///< free triangles above which a region is not
                                         ///< searched
   std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
+  /** With CaDiCaL: free triangles above which a region is not tried at all; regions
+   * past region_triangles or search_nodes go to the SAT solver. */
+  std::size_t sat_region_triangles = 60000;
+  std::size_t sat_rounds = 200;          ///< solve, cut two-fan points, solve again
+  std::size_t sat_conflicts = 200000;    ///< solver conflicts per round
 };
 
 /** Closes the holes the matching left (../ALGORITHM.md section 8b). A point is good when
