@@ -81,6 +81,7 @@ printReport(const pcl_ufm::ReconstructionStatistics& s,
   std::printf("closing removed triangles: %zu\n", s.closing_removed_triangles);
   std::printf("unclosed points: %zu\n", s.unclosed_points);
   std::printf("orientation conflicts: %zu\n", s.orientation_conflicts);
+  std::printf("seam removed triangles: %zu\n", s.seam_removed_triangles);
   std::printf("boundary edges: %zu\n", topology.boundary_edges);
   std::printf("boundary loops: %zu\n", topology.boundary_loops);
   std::printf("non-manifold edges: %zu\n", topology.non_manifold_edges);

@@ -207,6 +207,9 @@ class RegionSolver {
         solver.phase(indices_.absolute(free_[i]) == 3 ? variable(i) : -variable(i));
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
       solver.limit("conflicts", static_cast<int>(limits_.sat_conflicts));
+      if (sat_rounds_used_ >= limits_.sat_total_rounds)
+        return false;
+      ++sat_rounds_used_;
       if (solver.solve() != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)
@@ -743,6 +746,7 @@ class RegionSolver {
   std::vector<std::uint32_t> ends_;
   std::size_t nodes_ = 0;
   bool aborted_ = false;
+  std::size_t sat_rounds_used_ = 0; ///< over all regions: bounds the whole closing
 };
 
 } // namespace

@@ -31,9 +31,10 @@ struct ClosingLimits {
   std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
   /** With CaDiCaL: free triangles above which a region is not tried at all; regions
    * past region_triangles or search_nodes go to the SAT solver. */
-  std::size_t sat_region_triangles = 60000;
-  std::size_t sat_rounds = 200;          ///< solve, cut two-fan points, solve again
-  std::size_t sat_conflicts = 200000;    ///< solver conflicts per round
+  std::size_t sat_region_triangles = 20000;
+  std::size_t sat_rounds = 20;           ///< solve, cut two-fan points, solve again
+  std::size_t sat_total_rounds = 300;    ///< over the whole closing
+  std::size_t sat_conflicts = 50000;     ///< solver conflicts per round
 };
 
 /** Closes the holes the matching left (../ALGORITHM.md section 8b). A point is good when

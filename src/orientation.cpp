@@ -139,10 +139,41 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t u = neighbour[3 * t + k];
       if (u != kNone && u > t &&
-          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1)
+          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1) {
         ++report.conflicts;
+        report.removed.push_back(u); // the later one, should the caller cut the seam
+      }
     }
+  std::sort(report.removed.begin(), report.removed.end());
+  report.removed.erase(std::unique(report.removed.begin(), report.removed.end()),
+                       report.removed.end());
   return report;
+}
+
+OrientationReport
+orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            const std::vector<double>& xyz)
+{
+  OrientationReport first = orientTriangles(triangles, xyz);
+  if (first.conflicts == 0) {
+    first.removed.clear();
+    return first;
+  }
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  kept.reserve(triangles.size() - first.removed.size());
+  std::size_t next_removed = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (next_removed < first.removed.size() && first.removed[next_removed] == t) {
+      ++next_removed;
+      continue;
+    }
+    kept.push_back(triangles[t]);
+  }
+  triangles.swap(kept);
+  // Components may have split: orient again, outward per component.
+  OrientationReport second = orientTriangles(triangles, xyz);
+  second.removed = std::move(first.removed);
+  return second;
 }
 
 } // namespace pcl_ufm

@@ -11,6 +11,9 @@ namespace pcl_ufm {
 struct OrientationReport {
   std::size_t components = 0; ///< edge-connected components
   std::size_t conflicts = 0;  ///< edges whose triangles disagree after propagation
+  /** With cutting: positions (in the input order) of the triangles removed to make the
+   * surface orientable, ascending. */
+  std::vector<std::size_t> removed;
 };
 
 /** Orients \a triangles (corners into \a xyz, 3 doubles per point) consistently across
@@ -21,5 +24,14 @@ struct OrientationReport {
 OrientationReport
 orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
                 const std::vector<double>& xyz);
+
+/** As orientTriangles, but a non-orientable component (an open surface with a
+ * Moebius-like loop) is made orientable: every orientation-reversing loop crosses an
+ * edge where the propagated orientations disagree, so one triangle at each such edge
+ * (the one later in the input order) is removed, and the rest oriented again. The
+ * report's conflicts is then 0 and removed lists what went. */
+OrientationReport
+orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            const std::vector<double>& xyz);
 
 } // namespace pcl_ufm

@@ -10,6 +10,7 @@
 #include "umbrella_matching.h"
 #include "usable_points.h"
 
+#include <algorithm>
 #include <chrono>
 #include <new>
 #include <thread>
@@ -147,11 +148,33 @@ runPipeline(const PointView& points,
   statistics.seconds.closing = stage.lap();
 
   triangles.clear();
+  std::vector<std::uint32_t> mesh_triangles;
   for (std::size_t t = 0; t < in_mesh.size(); ++t)
-    if (in_mesh[t])
+    if (in_mesh[t]) {
+      mesh_triangles.push_back(static_cast<std::uint32_t>(t));
       triangles.push_back({table.corners[3 * t], table.corners[3 * t + 1],
                            table.corners[3 * t + 2]});
-  const OrientationReport orientation = orientTriangles(triangles, usable.xyz);
+    }
+  const OrientationReport orientation =
+      orientTrianglesCuttingSeams(triangles, usable.xyz);
+  if (!orientation.removed.empty()) {
+    // Cutting a seam opens the closed points at its triangles' corners.
+    std::vector<std::uint32_t> corners;
+    for (const std::size_t position : orientation.removed)
+      for (int k = 0; k < 3; ++k)
+        corners.push_back(table.corners[3 * mesh_triangles[position] + k]);
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    std::vector<std::uint8_t> was_closed(corners.size());
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      was_closed[i] = isClosedDisc(table, in_mesh, corners[i]) ? 1 : 0;
+    for (const std::size_t position : orientation.removed)
+      in_mesh[mesh_triangles[position]] = 0;
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      if (was_closed[i] && !isClosedDisc(table, in_mesh, corners[i]))
+        ++statistics.unclosed_points;
+    statistics.seam_removed_triangles = orientation.removed.size();
+  }
   for (Triangle& triangle : triangles)
     for (std::uint32_t& corner : triangle)
       corner = usable.source_index[corner];

@@ -15,6 +15,7 @@ set(PCL_UFM_TESTS
   test_triangle_table
   test_mesh_topology
   test_hole_closing
+  test_orientation
   test_mesh_quality
   test_reconstruction_shapes
   test_pcl_contract

@@ -61,9 +61,10 @@ TEST(SharedData, RawBunnyScanIsManifoldAndDelaunay)
   EXPECT_EQ(topology.non_manifold_edges, 0u);
   EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
   EXPECT_GT(statistics.matching_percentage, 40.0);
-  // The raw scan is not closed yet (large open regions remain, see the statistics);
-  // what is left open may hold a non-orientable strip, and the statistics say so.
-  EXPECT_EQ(statistics.orientation_conflicts, topology.inconsistently_oriented_edges);
+  // The raw scan is not closed yet (large open regions remain, see the statistics),
+  // but what is output is consistently oriented: non-orientable seams are cut.
+  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(statistics.orientation_conflicts, 0u);
   EXPECT_EQ(statistics.unclosed_points > 0, !topology.watertight);
 }
 

@@ -84,7 +84,11 @@ struct ReconstructionStatistics {
   std::size_t triangles = 0;          ///< triangles in the output mesh
   std::size_t connected_components = 0; ///< edge-connected components of the output
   std::size_t orientation_conflicts = 0; ///< edges whose two triangles could not be
-                                         ///< oriented consistently (non-orientable part)
+                                         ///< oriented consistently (0 after cutting)
+  /** Triangles removed to make a non-orientable open part orientable (a Moebius-like
+   * loop through the layers of a raw scan): one at each edge where the orientations
+   * met in disagreement. Their corners count in unclosed_points. */
+  std::size_t seam_removed_triangles = 0;
 
   StageTimes seconds;
 
