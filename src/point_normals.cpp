@@ -5,6 +5,7 @@
 #include <flann/flann.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcl_ufm {
 
@@ -20,10 +21,17 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c)
       centre[c] += xyz[3 * i + c] / static_cast<double>(n);
+  // Centred and scaled to a unit box: squared float distances must not overflow, even
+  // for coordinates near the float range.
+  double extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      extent = std::max(extent, std::abs(xyz[3 * i + c] - centre[c]));
+  const double scale = extent > 0.0 ? 1.0 / extent : 1.0;
   std::vector<float> points(3 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c)
-      points[3 * i + c] = static_cast<float>(xyz[3 * i + c] - centre[c]);
+      points[3 * i + c] = static_cast<float>((xyz[3 * i + c] - centre[c]) * scale);
   const flann::Matrix<float> dataset(points.data(), n, 3);
   flann::Index<flann::L2_Simple<float>> index(dataset,
                                                flann::KDTreeSingleIndexParams(15));
@@ -41,13 +49,23 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
       flann::Matrix<float> query(&points[3 * point], 1, 3);
       flann::Matrix<int> found(neighbours.data(), 1, k);
       flann::Matrix<float> found_distances(distances.data(), 1, k);
+      std::fill(neighbours.begin(), neighbours.end(), -1);
       index.knnSearch(query, found, found_distances, k, search);
+      // Only the slots the search filled (it may return fewer than k).
+      const auto valid_end = std::partition(
+          neighbours.begin(), neighbours.end(), [n](int q) {
+            return q >= 0 && static_cast<std::size_t>(q) < n;
+          });
+      const auto valid = static_cast<int>(valid_end - neighbours.begin());
+      if (valid < 3)
+        continue; // too few to fit a plane: no normal (the index then scores 0)
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const int q : neighbours)
-        mean += Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]);
-      mean /= k;
+      for (auto q = neighbours.begin(); q != valid_end; ++q)
+        mean += Eigen::Vector3d(xyz[3 * *q], xyz[3 * *q + 1], xyz[3 * *q + 2]);
+      mean /= valid;
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-      for (const int q : neighbours) {
+      for (auto it = neighbours.begin(); it != valid_end; ++it) {
+        const int q = *it;
         const Eigen::Vector3d d =
             Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]) - mean;
         covariance += d * d.transpose();
