@@ -17,6 +17,17 @@ option(BUILD_SHARED_LIBS "Build pcl_ufm as a shared library" ON)
 option(PCL_UFM_BUILD_SAMPLES "Build the sample executables" ON)
 option(PCL_UFM_BUILD_TESTS "Build the unit tests" ON)
 option(PCL_UFM_BUILD_BENCHMARKS "Build the benchmark executables" OFF)
+option(PCL_UFM_SANITIZE "Build with ASan+UBSan" OFF)
+option(PCL_UFM_BUILD_FUZZERS "Build the libFuzzer targets (test/fuzz; needs clang)" OFF)
+if(PCL_UFM_SANITIZE)
+  # Every target: the library, the samples and the tests (issue 7).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+endif()
+if(PCL_UFM_BUILD_FUZZERS)
+  # Own flags (-fsanitize=fuzzer,address,undefined) and own core build, see there.
+  add_subdirectory(test/fuzz)
+endif()
 
 include(GNUInstallDirs)
 
@@ -48,6 +59,8 @@ add_library(pcl_ufm_core OBJECT
   src/umbrella_matching.cpp
   src/orientation.cpp
   src/hole_closing.cpp
+  src/memory_guard.cpp
+  src/progress.cpp
   src/reconstruct_surface.cpp
   src/mesh_quality.cpp
   src/mesh_topology.cpp)

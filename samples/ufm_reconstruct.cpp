@@ -2,6 +2,7 @@
 // ufm_reconstruct INPUT OUTPUT [options]: the reconstruction as a PCL-style tool.
 #include "support/mesh_io.h"
 #include "support/point_cloud_io.h"
+#include "support/progress_line.h"
 
 #include <pcl_ufm/mesh_quality.h>
 #include <pcl_ufm/umbrella_facet_matching.h>
@@ -45,6 +46,11 @@ printHelp(const char* program)
       "                      mesh too (default 1)\n"
       "  -threads N          worker threads, 0 = one per core (default 0); the mesh\n"
       "                      does not depend on it\n"
+      "  -memory_limit MB    fail early when the cloud needs more (default 0: what\n"
+      "                      the machine has available)\n"
+      "  -progress 0|1       a progress line on stderr for runs over a second\n"
+      "                      (default 1 when stderr is a terminal, else 0)\n"
+      "  -q                  quiet: no progress line\n"
       "  -h                  this help\n"
       "Prints a report, one 'key: value' per line, on stdout. Exit status 0 on\n"
       "success, 1 on bad arguments or files, 2 when the cloud cannot be meshed.\n",
@@ -82,6 +88,7 @@ printReport(const pcl_ufm::ReconstructionStatistics& s,
   std::printf("unclosed points: %zu\n", s.unclosed_points);
   std::printf("orientation conflicts: %zu\n", s.orientation_conflicts);
   std::printf("seam removed triangles: %zu\n", s.seam_removed_triangles);
+  std::printf("small component points: %zu\n", s.small_component_points);
   std::printf("boundary edges: %zu\n", topology.boundary_edges);
   std::printf("boundary loops: %zu\n", topology.boundary_loops);
   std::printf("non-manifold edges: %zu\n", topology.non_manifold_edges);
@@ -120,13 +127,17 @@ reconstructAndSave(const typename pcl::PointCloud<PointT>::Ptr& cloud,
                    const pcl_ufm::Parameters& parameters,
                    bool with_geometry,
                    const std::string& output_path,
-                   double seconds_read)
+                   double seconds_read,
+                   bool show_progress)
 {
   pcl::UmbrellaFacetMatching<PointT> ufm;
   ufm.setParameters(parameters);
   ufm.setInputCloud(cloud);
+  pcl_ufm::samples::ProgressLine progress(show_progress);
+  ufm.setProgressCallback(progress.callback());
   pcl::PolygonMesh mesh;
   ufm.reconstruct(mesh);
+  progress.finish();
   const pcl_ufm::ReconstructionStatistics& statistics = ufm.getStatistics();
   if (statistics.failed()) {
     std::fprintf(stderr,
@@ -209,6 +220,12 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-quality", quality);
   int geometric = 1;
   pcl::console::parse_argument(argc, argv, "-geometric", geometric);
+  int progress = pcl_ufm::samples::ProgressLine::stderrIsTerminal() ? 1 : 0;
+  pcl::console::parse_argument(argc, argv, "-progress", progress);
+  if (pcl::console::find_switch(argc, argv, "-q"))
+    progress = 0;
+  double memory_limit_mb = 0.0;
+  pcl::console::parse_argument(argc, argv, "-memory_limit", memory_limit_mb);
   if (pcl::console::find_switch(argc, argv, "-paper")) {
     schedule = "jacobi";
     yield = 0;
@@ -216,7 +233,8 @@ main(int argc, char** argv)
     geometric = 0;
   }
   if (parameters.maximum_iterations < 0 || threads < 0 || (yield != 0 && yield != 1) || (close != 0 && close != 1) || (quality != 0 && quality != 1) ||
-      (geometric != 0 && geometric != 1) ||
+      (geometric != 0 && geometric != 1) || (progress != 0 && progress != 1) ||
+      !(memory_limit_mb >= 0.0) ||
       (initial != "gabriel" && initial != "all") ||
       (schedule != "coloured" && schedule != "jacobi")) {
     std::fprintf(stderr, "error: bad option value (see -h)\n");
@@ -231,6 +249,7 @@ main(int argc, char** argv)
   parameters.close_holes = close == 1;
   parameters.geometric_index = geometric == 1;
   parameters.number_of_threads = static_cast<unsigned int>(threads);
+  parameters.memory_limit_bytes = static_cast<std::size_t>(memory_limit_mb * 1048576.0);
 
   pcl::console::TicToc read_timer;
   read_timer.tic();
@@ -246,9 +265,9 @@ main(int argc, char** argv)
   // Keep the input's fields on the output vertices: normals only where there are some.
   if (has_normals)
     return reconstructAndSave<pcl::PointNormal>(
-        cloud, parameters, quality == 1, output_path, seconds_read);
+        cloud, parameters, quality == 1, output_path, seconds_read, progress == 1);
   pcl::PointCloud<pcl::PointXYZ>::Ptr positions(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::copyPointCloud(*cloud, *positions);
   return reconstructAndSave<pcl::PointXYZ>(
-      positions, parameters, quality == 1, output_path, seconds_read);
+      positions, parameters, quality == 1, output_path, seconds_read, progress == 1);
 }

@@ -4,6 +4,9 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <algorithm>
 #include <new>
@@ -23,7 +26,8 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 bool
 computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
-                     std::string& error)
+                     std::string& error,
+                     const StageProgress& progress)
 {
   faces = DelaunayFaces();
   const std::size_t n = xyz.size() / 3;
@@ -35,8 +39,31 @@ computeDelaunayFaces(const std::vector<double>& xyz,
       for (std::size_t i = 0; i < n; ++i)
         points.emplace_back(Kernel::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
                             static_cast<std::uint32_t>(i));
-      // Range insertion of (point, index) pairs: spatially sorted, keeps the index.
-      triangulation.insert(points.begin(), points.end());
+      // What CGAL's range insertion of (point, index) pairs does, spelled out so that
+      // progress can be reported and a cancel honoured between points: a Hilbert sort,
+      // then each point located from the vertex inserted before it.
+      using PointWithIndex = std::pair<Kernel::Point_3, std::uint32_t>;
+      CGAL::spatial_sort(
+          points.begin(),
+          points.end(),
+          CGAL::Spatial_sort_traits_adapter_3<
+              Kernel, CGAL::First_of_pair_property_map<PointWithIndex>>());
+      constexpr std::size_t kPointsPerReport = 16384;
+      Delaunay::Vertex_handle hint;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i % kPointsPerReport == 0 && progress &&
+            !progress(static_cast<double>(i) / static_cast<double>(n))) {
+          faces = DelaunayFaces();
+          faces.cancelled = true;
+          return true;
+        }
+        const Delaunay::Vertex_handle vertex =
+            triangulation.insert(points[i].first, hint);
+        // A point equal to one already inserted returns that vertex: the input is
+        // distinct, so this never relabels.
+        vertex->info() = points[i].second;
+        hint = vertex;
+      }
     }
     faces.dimension = triangulation.dimension();
     // is_Gabriel assumes dimension 3 (its precondition vanishes under NDEBUG).

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "progress_reporter.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,15 +16,19 @@ struct DelaunayFaces {
   int dimension = -1;                 ///< of the triangulation: 3 unless degenerate
   std::vector<std::uint32_t> corners; ///< 3 per triangle, ascending within a triangle
   std::vector<std::uint8_t> gabriel;  ///< 1 per triangle: its diametral ball is empty
+  bool cancelled = false;             ///< progress said stop: faces are left empty
 };
 
 /** Builds the Delaunay triangulation of \a xyz (3 doubles per point, all finite and
  * distinct) with CGAL's exact predicates, extracts its finite faces and frees it.
  * Returns false with \a error set when CGAL fails or memory runs out. A dimension below
- * 3 is not an error here: faces are then left empty and \a faces.dimension tells. */
+ * 3 is not an error here: faces are then left empty and \a faces.dimension tells.
+ * \a progress is told the fraction of points inserted; when it answers false the
+ * construction stops, faces are left empty and \a faces.cancelled is set. */
 bool
 computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
-                     std::string& error);
+                     std::string& error,
+                     const StageProgress& progress = {});
 
 } // namespace pcl_ufm

@@ -827,11 +827,13 @@ class HoleCloser {
              const MatchingIndices& indices,
              std::vector<std::uint8_t>& in_mesh,
              const ClosingLimits& limits,
-             ClosingReport& report)
+             ClosingReport& report,
+             const StageProgress& progress)
   : table_(table)
   , in_mesh_(in_mesh)
   , limits_(limits)
   , report_(report)
+  , progress_(progress)
   , solver_(table, indices, in_mesh, limits)
   , bad_(table.vertex_count, 0)
   , mark_(table.vertex_count, 0)
@@ -925,6 +927,9 @@ class HoleCloser {
     for (std::uint32_t seed = 0; seed < n; ++seed) {
       if (!bad_[seed] || seen[seed])
         continue;
+      if (progress_ &&
+          !progress_(static_cast<double>(seed) / static_cast<double>(n)))
+        return;
       region.clear();
       stack.assign(1, seed);
       seen[seed] = 1;
@@ -971,6 +976,7 @@ class HoleCloser {
   std::vector<std::uint8_t>& in_mesh_;
   const ClosingLimits& limits_;
   ClosingReport& report_;
+  const StageProgress& progress_;
   RegionSolver solver_;
   std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
   std::vector<std::uint8_t> mark_; ///< scratch of growRegion
@@ -982,10 +988,11 @@ ClosingReport
 closeHoles(const TriangleTable& table,
            const MatchingIndices& indices,
            std::vector<std::uint8_t>& in_mesh,
-           const ClosingLimits& limits)
+           const ClosingLimits& limits,
+           const StageProgress& progress)
 {
   ClosingReport report;
-  HoleCloser(table, indices, in_mesh, limits, report).run();
+  HoleCloser(table, indices, in_mesh, limits, report, progress).run();
   return report;
 }
 

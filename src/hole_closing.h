@@ -2,6 +2,7 @@
 #pragma once
 
 #include "matching_indices.h"
+#include "progress_reporter.h"
 #include "triangle_table.h"
 
 #include <cstdint>
@@ -46,12 +47,15 @@ struct ClosingLimits {
  * solution grows by one ring of points and is tried again. Only Delaunay triangles are
  * ever added, so no self-intersection can arise.
  *
- * \param in_mesh per triangle, 1 when in the mesh; updated */
+ * \param in_mesh per triangle, 1 when in the mesh; updated
+ * \param progress told the fraction of points scanned for clusters; when it answers
+ *                 false, closing stops (the mesh is then left partly closed) */
 ClosingReport
 closeHoles(const TriangleTable& table,
            const MatchingIndices& indices,
            std::vector<std::uint8_t>& in_mesh,
-           const ClosingLimits& limits = ClosingLimits());
+           const ClosingLimits& limits = ClosingLimits(),
+           const StageProgress& progress = {});
 
 /** Points on small components of the mesh: fewer than 1% of the largest component's
  * points (edge-connected components). */

@@ -4,8 +4,10 @@
 #include "delaunay_backend.h"
 #include "geometric_index.h"
 #include "hole_closing.h"
+#include "memory_guard.h"
 #include "orientation.h"
 #include "point_normals.h"
+#include "progress_reporter.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
 #include "usable_points.h"
@@ -56,8 +58,14 @@ runPipeline(const PointView& points,
             const Parameters& parameters,
             std::vector<Triangle>& triangles,
             ReconstructionStatistics& statistics,
-            Stopwatch& stage)
+            Stopwatch& stage,
+            ProgressReporter& progress)
 {
+  const auto cancelled = [&statistics]() {
+    fail(statistics, Failure::cancelled, "cancelled by the progress callback");
+  };
+  if (!progress.report(Stage::preparation, 0.0))
+    return cancelled();
   if (points.count > 0 && points.xyz == nullptr)
     return fail(statistics, Failure::no_input, "the point view has no data");
   const unsigned int threads = resolveThreads(parameters.number_of_threads);
@@ -79,10 +87,29 @@ runPipeline(const PointView& points,
                     " usable (finite, distinct) points; at least 4 are needed");
   if (usable.size() > 0xfffffff0u)
     return fail(statistics, Failure::out_of_memory, "more than 2^32 points");
+  // Fail with a message here rather than meet the OOM killer in the Delaunay step.
+  const std::size_t needed = estimatedPeakBytes(usable.size());
+  const std::size_t limit = parameters.memory_limit_bytes > 0
+                                ? parameters.memory_limit_bytes
+                                : availableMemoryBytes();
+  if (limit > 0 && needed > limit)
+    return fail(statistics,
+                Failure::out_of_memory,
+                std::to_string(usable.size()) + " usable points need about " +
+                    std::to_string(needed >> 20) + " MiB, " +
+                    (parameters.memory_limit_bytes > 0 ? "the memory limit is "
+                                                       : "only ") +
+                    std::to_string(limit >> 20) + " MiB " +
+                    (parameters.memory_limit_bytes > 0 ? "" : "are available ") +
+                    "(subsample the cloud, or free memory)");
 
+  if (!progress.report(Stage::delaunay, 0.0))
+    return cancelled();
   DelaunayFaces faces;
-  if (!computeDelaunayFaces(usable.xyz, faces, error))
+  if (!computeDelaunayFaces(usable.xyz, faces, error, progress.stage(Stage::delaunay)))
     return fail(statistics, Failure::internal_error, error);
+  if (faces.cancelled)
+    return cancelled();
   statistics.seconds.delaunay = stage.lap();
   if (faces.dimension < 3)
     return fail(statistics,
@@ -92,6 +119,8 @@ runPipeline(const PointView& points,
                     " (Delaunay dimension " + std::to_string(faces.dimension) +
                     "): no closed surface passes through them");
 
+  if (!progress.report(Stage::extraction, 0.0))
+    return cancelled();
   TriangleTable table;
   statistics.delaunay_triangles = faces.gabriel.size();
   for (const std::uint8_t g : faces.gabriel)
@@ -101,18 +130,29 @@ runPipeline(const PointView& points,
 
   std::vector<std::uint8_t> geometric;
   if (parameters.geometric_index) {
+    if (!progress.report(Stage::geometric_index, 0.0))
+      return cancelled();
     geometric = computeGeometricIndex(
         table, usable.xyz, computePointNormals(usable.xyz, threads), threads);
     statistics.seconds.geometric_index = stage.lap();
   }
 
+  if (!progress.report(Stage::initial_umbrellas, 0.0))
+    return cancelled();
   UmbrellaMatching matching(table);
   if (parameters.geometric_index)
     matching.setGeometricIndex(&geometric);
   matching.buildInitialUmbrellas(parameters.initial_candidates, threads);
   statistics.seconds.initial_umbrellas = stage.lap();
   matching.setYieldOwnPicks(parameters.yield_to_neighbours);
-  matching.iterate(parameters.maximum_iterations, parameters.schedule, threads);
+  if (!progress.report(Stage::iterations, 0.0))
+    return cancelled();
+  matching.iterate(parameters.maximum_iterations,
+                   parameters.schedule,
+                   threads,
+                   progress.stage(Stage::iterations));
+  if (progress.cancelled())
+    return cancelled();
   statistics.seconds.iterations = stage.lap();
 
   statistics.iterations = matching.iterations;
@@ -131,7 +171,12 @@ runPipeline(const PointView& points,
   for (const std::uint32_t t : matching.fullyMatchedTriangles())
     in_mesh[t] = 1;
   if (parameters.close_holes) {
-    const ClosingReport closing = closeHoles(table, matching.indices(), in_mesh);
+    if (!progress.report(Stage::closing, 0.0))
+      return cancelled();
+    const ClosingReport closing = closeHoles(
+        table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
+    if (progress.cancelled())
+      return cancelled();
     statistics.closing_regions = closing.regions;
     statistics.closed_regions = closing.closed_regions;
     statistics.unclosed_regions = closing.unclosed_regions;
@@ -147,6 +192,8 @@ runPipeline(const PointView& points,
   }
   statistics.seconds.closing = stage.lap();
 
+  if (!progress.report(Stage::output, 0.0))
+    return cancelled();
   triangles.clear();
   std::vector<std::uint32_t> mesh_triangles;
   for (std::size_t t = 0; t < in_mesh.size(); ++t)
@@ -175,6 +222,9 @@ runPipeline(const PointView& points,
         ++statistics.unclosed_points;
     statistics.seam_removed_triangles = orientation.removed.size();
   }
+  // Closed pieces beside the surface (far outliers closed among themselves, say): a
+  // watertight mesh with them is still not one surface through the cloud.
+  statistics.small_component_points = smallComponentPoints(table, in_mesh).size();
   for (Triangle& triangle : triangles)
     for (std::uint32_t& corner : triangle)
       corner = usable.source_index[corner];
@@ -182,6 +232,7 @@ runPipeline(const PointView& points,
   statistics.connected_components = orientation.components;
   statistics.orientation_conflicts = orientation.conflicts;
   statistics.seconds.output = stage.lap();
+  progress.report(Stage::output, 1.0); // the work is done: nothing left to cancel
 }
 
 } // namespace
@@ -191,14 +242,16 @@ reconstructSurface(const PointView& points,
                    const std::vector<int>* indices,
                    const Parameters& parameters,
                    std::vector<Triangle>& triangles,
-                   ReconstructionStatistics& statistics)
+                   ReconstructionStatistics& statistics,
+                   const ProgressCallback& progress)
 {
   const auto start = std::chrono::steady_clock::now();
   statistics = ReconstructionStatistics();
   triangles.clear();
   Stopwatch stage;
+  ProgressReporter reporter(progress);
   try {
-    runPipeline(points, indices, parameters, triangles, statistics, stage);
+    runPipeline(points, indices, parameters, triangles, statistics, stage, reporter);
   } catch (const std::bad_alloc&) {
     fail(statistics, Failure::out_of_memory, "out of memory");
   } catch (const std::exception& exception) {
@@ -222,6 +275,7 @@ toString(Failure failure)
   case Failure::too_few_points: return "too few points";
   case Failure::degenerate_input: return "degenerate input";
   case Failure::out_of_memory: return "out of memory";
+  case Failure::cancelled: return "cancelled";
   case Failure::internal_error: return "internal error";
   }
   return "unknown";

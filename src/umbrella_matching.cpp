@@ -285,7 +285,8 @@ UmbrellaMatching::colourClasses(const std::vector<std::uint32_t>& points)
 void
 UmbrellaMatching::iterate(int maximum_iterations,
                           Schedule schedule,
-                          unsigned int threads)
+                          unsigned int threads,
+                          const StageProgress& progress)
 {
   const std::uint32_t n = table_.vertex_count;
   std::vector<std::uint32_t> to_rebuild;
@@ -309,6 +310,9 @@ UmbrellaMatching::iterate(int maximum_iterations,
       stop_reason = StopReason::no_change;
       break;
     }
+    if (progress && !progress(static_cast<double>(iterations) /
+                              static_cast<double>(maximum_iterations)))
+      break;
     std::vector<std::vector<std::uint32_t>> classes;
     if (schedule == Schedule::jacobi)
       classes.push_back(to_rebuild);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "matching_indices.h"
+#include "progress_reporter.h"
 #include "triangle_table.h"
 
 #include <pcl_ufm/parameters.h>
@@ -44,9 +45,13 @@ class UmbrellaMatching {
     geometric_index_ = geometric_index;
   }
 
-  /** Runs the matching loop until a stop rule holds. */
+  /** Runs the matching loop until a stop rule holds, or until \a progress (told
+   * iterations / maximum_iterations before each iteration) answers false. */
   void
-  iterate(int maximum_iterations, Schedule schedule, unsigned int threads);
+  iterate(int maximum_iterations,
+          Schedule schedule,
+          unsigned int threads,
+          const StageProgress& progress = {});
 
   /** in_umbrella[s]: triangle vertex_triangles[s] is in the umbrella of its vertex. */
   const std::vector<std::uint8_t>&

@@ -21,6 +21,7 @@ set(PCL_UFM_TESTS
   test_pcl_contract
   test_bad_input
   test_determinism
+  test_progress_and_limits
   test_shared_data)
 foreach(name ${PCL_UFM_TESTS})
   add_executable(${name} ${name}.cpp)
@@ -39,3 +40,21 @@ add_test(NAME cli_tools
     UFM_MESH_QUALITY=$<TARGET_FILE:ufm_mesh_quality>
     bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 set_tests_properties(cli_tools PROPERTIES TIMEOUT 600)
+
+# Issue 7: the generated bad-input corpus and output determinism (PLY bytes).
+add_executable(test_bad_input_corpus test_bad_input_corpus.cpp)
+target_compile_options(test_bad_input_corpus PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(test_bad_input_corpus PRIVATE pcl_ufm_test_support GTest::Main)
+target_compile_definitions(test_bad_input_corpus PRIVATE
+  PCL_UFM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(test_bad_input_corpus DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Issue 7: malformed files given to the command-line tools.
+add_test(NAME cli_malformed_files
+  COMMAND ${CMAKE_COMMAND} -E env
+    UFM_RECONSTRUCT=$<TARGET_FILE:ufm_reconstruct>
+    UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
+    UFM_MESH_QUALITY=$<TARGET_FILE:ufm_mesh_quality>
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_files.sh
+      ${CMAKE_CURRENT_BINARY_DIR}/malformed_work)
+set_tests_properties(cli_malformed_files PROPERTIES TIMEOUT 600)

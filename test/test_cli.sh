@@ -58,6 +58,14 @@ check "garbage input message names the file" grep -q "garbage.xyz" err.txt
 "$UFM_RECONSTRUCT" cloud.xyz out.ply -schedule nonsense > /dev/null 2> err.txt
 check "bad option value fails" test $? -ne 0
 
+"$UFM_RECONSTRUCT" cloud.xyz out.ply -memory_limit 1 > /dev/null 2> err.txt
+check "a cloud over -memory_limit exits 2" test $? -eq 2
+check "memory limit message gives the estimate" grep -q "need about .* MiB" err.txt
+"$UFM_RECONSTRUCT" cloud.xyz out.ply -progress 1 > /dev/null 2> err.txt
+check "-progress 1 on a run under a second prints no progress line" test ! -s err.txt
+"$UFM_RECONSTRUCT" cloud.xyz out.ply -progress 2 > /dev/null 2> err.txt
+check "bad -progress value fails" test $? -eq 1
+
 "$UFM_RECONSTRUCT" cloud.xyz paper.ply -paper > paper.txt 2>&1
 check "-paper runs" test $? -eq 0
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
+
 namespace pcl_ufm {
 
 /** Which Delaunay triangles at a point the initial umbrella is carved from
@@ -57,6 +59,11 @@ struct Parameters {
   /** Worker threads for the per-point work; 0 picks the machine's core count. The mesh
    * does not depend on it. Default 0. */
   unsigned int number_of_threads = 0;
+  /** Memory the reconstruction may use, in bytes: the run fails before the Delaunay
+   * step (Failure::out_of_memory, with the estimate in the message) when its estimate
+   * (about 2 KB per point) is larger. 0: what the machine has available (MemAvailable,
+   * bounded by the cgroup's limit). Default 0. */
+  std::size_t memory_limit_bytes = 0;
 };
 
 } // namespace pcl_ufm

@@ -3,6 +3,7 @@
 
 #include <pcl_ufm/export.h>
 #include <pcl_ufm/parameters.h>
+#include <pcl_ufm/progress.h>
 #include <pcl_ufm/statistics.h>
 
 #include <array>
@@ -32,12 +33,15 @@ using Triangle = std::array<std::uint32_t, 3>;
  *                   consistently and outward on each closed component; cleared first
  * \param statistics output: what the run did; statistics.failed() tells a failure
  *                   (then \a triangles is empty)
+ * \param progress   optional: told each stage and its fraction done; returning false
+ *                   cancels (no triangle, Failure::cancelled)
  */
 PCL_UFM_EXPORT void
 reconstructSurface(const PointView& points,
                    const std::vector<int>* indices,
                    const Parameters& parameters,
                    std::vector<Triangle>& triangles,
-                   ReconstructionStatistics& statistics);
+                   ReconstructionStatistics& statistics,
+                   const ProgressCallback& progress = {});
 
 } // namespace pcl_ufm

@@ -16,7 +16,9 @@ enum class Failure {
   invalid_indices,     ///< an index of setIndices is out of range
   too_few_points,      ///< fewer than 4 usable (finite, distinct) points
   degenerate_input,    ///< all usable points coplanar or collinear (Delaunay dimension < 3)
-  out_of_memory,       ///< an allocation failed
+  out_of_memory,       ///< the cloud needs more memory than is available (estimated
+                       ///< before the Delaunay step), or an allocation failed
+  cancelled,           ///< the progress callback answered false
   internal_error       ///< a CGAL or library exception; message says which
 };
 
@@ -83,6 +85,10 @@ struct ReconstructionStatistics {
 
   std::size_t triangles = 0;          ///< triangles in the output mesh
   std::size_t connected_components = 0; ///< edge-connected components of the output
+  /** Points on small components of the output: fewer than 1% of the points of the
+   * largest one (closed pieces beside the surface, such as far outliers closed among
+   * themselves). 0, with unclosed_points 0, means one surface through the cloud. */
+  std::size_t small_component_points = 0;
   std::size_t orientation_conflicts = 0; ///< edges whose two triangles could not be
                                          ///< oriented consistently (0 after cutting)
   /** Triangles removed to make a non-orientable open part orientable (a Moebius-like

@@ -2,12 +2,15 @@
 #pragma once
 
 #include <pcl_ufm/parameters.h>
+#include <pcl_ufm/progress.h>
 #include <pcl_ufm/statistics.h>
 
 #include <pcl/surface/reconstruction.h>
 #include <pcl/memory.h>
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -103,6 +106,35 @@ class UmbrellaFacetMatching : public MeshConstruction<PointInT> {
     return parameters_;
   }
 
+  /** \brief Called at each stage and during the long ones with the fraction done
+   * (see pcl_ufm::ProgressCallback); returning false cancels the reconstruction: the
+   * mesh then has no polygon and the statistics say Failure::cancelled. Empty (the
+   * default): no progress is reported. */
+  inline void
+  setProgressCallback(pcl_ufm::ProgressCallback callback)
+  {
+    progress_ = std::move(callback);
+  }
+  inline const pcl_ufm::ProgressCallback&
+  getProgressCallback() const
+  {
+    return progress_;
+  }
+
+  /** \brief Memory the reconstruction may use, in bytes (0, the default: what the
+   * machine has available). A cloud whose estimate exceeds it fails before the
+   * Delaunay step, with a message, rather than meet the OOM killer. */
+  inline void
+  setMemoryLimit(std::size_t bytes)
+  {
+    parameters_.memory_limit_bytes = bytes;
+  }
+  inline std::size_t
+  getMemoryLimit() const
+  {
+    return parameters_.memory_limit_bytes;
+  }
+
   /** \brief What the last reconstruction did (matching percentage, iterations, point
    * counts, stage times, failure and its reason). */
   inline const pcl_ufm::ReconstructionStatistics&
@@ -130,6 +162,7 @@ class UmbrellaFacetMatching : public MeshConstruction<PointInT> {
   checkInput();
 
   pcl_ufm::Parameters parameters_;
+  pcl_ufm::ProgressCallback progress_;
   pcl_ufm::ReconstructionStatistics statistics_;
 
  public:

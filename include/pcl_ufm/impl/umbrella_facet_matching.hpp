@@ -75,7 +75,8 @@ UmbrellaFacetMatching<PointInT>::performReconstruction(
 
   std::vector<pcl_ufm::Triangle> triangles;
   pcl_ufm::reconstructSurface(
-      view, all_points ? nullptr : &user_indices, parameters_, triangles, statistics_);
+      view, all_points ? nullptr : &user_indices, parameters_, triangles, statistics_,
+      progress_);
   if (statistics_.failed()) {
     PCL_ERROR("[pcl::%s::performReconstruction] %s.\n",
               getClassName().c_str(),
@@ -88,6 +89,12 @@ UmbrellaFacetMatching<PointInT>::performReconstruction(
               getClassName().c_str(),
               statistics_.skipped_points,
               statistics_.merged_points);
+  if (statistics_.unclosed_points > 0 || statistics_.small_component_points > 0)
+    PCL_WARN("[pcl::%s::performReconstruction] The mesh is not one closed surface: %zu "
+             "points are not a closed disc, %zu lie on small separate pieces.\n",
+             getClassName().c_str(),
+             statistics_.unclosed_points,
+             statistics_.small_component_points);
   polygons.resize(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     polygons[i].vertices.resize(3);
