@@ -73,7 +73,12 @@ class RegionSolver {
   , limits_(limits)
   , vertex_local_(table.vertex_count, kNone)
   , triangle_local_(table.triangleCount(), kNone)
+
   , edge_local_(table.edgeCount(), kNone)
+  , sat_conflicts_left_(limits.sat_total_conflicts > 0
+                            ? limits.sat_total_conflicts
+                            : limits.sat_base_conflicts +
+                                  limits.sat_conflicts_per_point * table.vertex_count)
   {}
 
   /** Solves the region of \a points; on success the mesh is updated. */
@@ -206,10 +211,14 @@ class RegionSolver {
       if (decision_[i] != excluded)
         solver.phase(indices_.absolute(free_[i]) == 3 ? variable(i) : -variable(i));
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
-      solver.limit("conflicts", static_cast<int>(limits_.sat_conflicts));
-      if (sat_rounds_used_ >= limits_.sat_total_rounds)
+      // Charged in full whatever the round used (CaDiCaL 1.5 does not tell): a bound
+      // that depends on nothing but the input keeps the result deterministic.
+      const std::size_t conflicts = std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      if (sat_rounds_used_ >= limits_.sat_total_rounds || conflicts == 0)
         return false;
+      solver.limit("conflicts", static_cast<int>(conflicts));
       ++sat_rounds_used_;
+      sat_conflicts_left_ -= conflicts;
       if (solver.solve() != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)
@@ -747,6 +756,7 @@ class RegionSolver {
   std::size_t nodes_ = 0;
   bool aborted_ = false;
   std::size_t sat_rounds_used_ = 0; ///< over all regions: bounds the whole closing
+  std::size_t sat_conflicts_left_;  ///< over all regions: bounds the whole closing
 };
 
 } // namespace

@@ -36,6 +36,12 @@ struct ClosingLimits {
   std::size_t sat_rounds = 20;           ///< solve, cut two-fan points, solve again
   std::size_t sat_total_rounds = 300;    ///< over the whole closing
   std::size_t sat_conflicts = 50000;     ///< solver conflicts per round
+  /** Solver conflicts over the whole closing, so that its time is linear in the cloud
+   * (a round is charged its full limit): sat_base_conflicts + sat_conflicts_per_point
+   * times the points, unless sat_total_conflicts is set. */
+  std::size_t sat_base_conflicts = 100000;
+  std::size_t sat_conflicts_per_point = 100;
+  std::size_t sat_total_conflicts = 0;
 };
 
 /** Closes the holes the matching left (../ALGORITHM.md section 8b). A point is good when

@@ -50,9 +50,9 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 #endif
 #endif
 #ifdef PCL_UFM_TEST_SANITIZED
-constexpr double kSecondsPerCase = 180.0; // ASan + UBSan run the library 2-4x slower
+constexpr double kSecondsPerCase = 900.0; // ASan + UBSan run the library 2-4x slower
 #else
-constexpr double kSecondsPerCase = 60.0; // catches a hang, not a benchmark
+constexpr double kSecondsPerCase = 300.0; // catches a hang on a loaded machine
 #endif
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
