@@ -51,6 +51,7 @@ set(PCL_UFM_WARNINGS -Wall -Wextra)
 add_library(pcl_ufm_core OBJECT
   src/usable_points.cpp
   src/delaunay_backend.cpp
+  src/gabriel_test.cpp
   src/triangle_table.cpp
   src/umbrella_builder.cpp
   src/matching_indices.cpp

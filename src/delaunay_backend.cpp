@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "delaunay_backend.h"
 
+#include "gabriel_test.h"
+
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -27,6 +29,7 @@ bool
 computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
                      std::string& error,
+                     unsigned int threads,
                      const StageProgress& progress)
 {
   faces = DelaunayFaces();
@@ -66,26 +69,36 @@ computeDelaunayFaces(const std::vector<double>& xyz,
       }
     }
     faces.dimension = triangulation.dimension();
-    // is_Gabriel assumes dimension 3 (its precondition vanishes under NDEBUG).
+    // Gabriel tests assume dimension 3.
     if (faces.dimension < 3)
       return true;
 
+    // Each finite face once, with the vertices opposite it in its two cells; the
+    // triangulation is freed before the Gabriel tests, which need only these arrays.
     const std::size_t facet_count = triangulation.number_of_finite_facets();
     faces.corners.reserve(3 * facet_count);
-    faces.gabriel.reserve(facet_count);
+    std::vector<std::uint32_t> opposite;
+    opposite.reserve(2 * facet_count);
+    const auto vertexIndex = [&triangulation](Delaunay::Vertex_handle vertex) {
+      return triangulation.is_infinite(vertex) ? kNoOppositeVertex : vertex->info();
+    };
     for (auto facet = triangulation.finite_facets_begin();
          facet != triangulation.finite_facets_end();
          ++facet) {
       const auto cell = facet->first;
-      const int opposite = facet->second;
+      const int facing = facet->second;
       std::uint32_t corner[3];
       for (int k = 0; k < 3; ++k)
-        corner[k] =
-            cell->vertex(Delaunay::vertex_triple_index(opposite, k))->info();
+        corner[k] = cell->vertex(Delaunay::vertex_triple_index(facing, k))->info();
       std::sort(corner, corner + 3);
       faces.corners.insert(faces.corners.end(), corner, corner + 3);
-      faces.gabriel.push_back(triangulation.is_Gabriel(cell, opposite) ? 1 : 0);
+      const auto neighbour = cell->neighbor(facing);
+      opposite.push_back(vertexIndex(cell->vertex(facing)));
+      opposite.push_back(
+          vertexIndex(neighbour->vertex(triangulation.mirror_index(cell, facing))));
     }
+    Delaunay().swap(triangulation);
+    faces.gabriel = gabrielFlags(xyz, faces.corners, opposite, threads);
   } catch (const std::bad_alloc&) {
     faces = DelaunayFaces();
     error = "out of memory while building the Delaunay triangulation";

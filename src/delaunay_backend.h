@@ -20,7 +20,8 @@ struct DelaunayFaces {
 };
 
 /** Builds the Delaunay triangulation of \a xyz (3 doubles per point, all finite and
- * distinct) with CGAL's exact predicates, extracts its finite faces and frees it.
+ * distinct) with CGAL's exact predicates, extracts its finite faces, frees it, and
+ * tests the faces for the Gabriel property (exactly, across \a threads).
  * Returns false with \a error set when CGAL fails or memory runs out. A dimension below
  * 3 is not an error here: faces are then left empty and \a faces.dimension tells.
  * \a progress is told the fraction of points inserted; when it answers false the
@@ -29,6 +30,7 @@ bool
 computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
                      std::string& error,
+                     unsigned int threads = 1,
                      const StageProgress& progress = {});
 
 } // namespace pcl_ufm

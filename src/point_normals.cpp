@@ -70,7 +70,10 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
             Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]) - mean;
         covariance += d * d.transpose();
       }
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+      // The closed-form 3x3 solver: several times faster than the iterative one, and
+      // accurate in double for the smallest eigenvector's direction.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+      solver.computeDirect(covariance);
       const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
       for (int c = 0; c < 3; ++c)
         normals[3 * point + c] = static_cast<float>(normal[c]);

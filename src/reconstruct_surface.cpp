@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <new>
 #include <thread>
 
@@ -34,6 +35,54 @@ class Stopwatch {
 
  private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/** computePointNormals on a thread of its own, started at construction when asked;
+ * joined by get() or, on an early return, by the destructor. */
+class ConcurrentNormals {
+ public:
+  ConcurrentNormals(const std::vector<double>& xyz, bool start) : started_(start)
+  {
+    if (start)
+      worker_ = std::thread([this, &xyz]() {
+        try {
+          normals_ = computePointNormals(xyz, 1);
+        } catch (...) {
+          error_ = std::current_exception();
+        }
+      });
+  }
+  ~ConcurrentNormals()
+  {
+    if (worker_.joinable())
+      worker_.join();
+  }
+  ConcurrentNormals(const ConcurrentNormals&) = delete;
+  ConcurrentNormals&
+  operator=(const ConcurrentNormals&) = delete;
+
+  bool
+  started() const
+  {
+    return started_;
+  }
+
+  /** The normals (rethrows what the thread threw, such as std::bad_alloc). */
+  std::vector<float>
+  get()
+  {
+    if (worker_.joinable())
+      worker_.join();
+    if (error_)
+      std::rethrow_exception(error_);
+    return std::move(normals_);
+  }
+
+ private:
+  std::thread worker_;
+  std::vector<float> normals_;
+  std::exception_ptr error_;
+  bool started_;
 };
 
 void
@@ -105,8 +154,12 @@ runPipeline(const PointView& points,
 
   if (!progress.report(Stage::delaunay, 0.0))
     return cancelled();
+  // The point normals need only the points: with a second thread they are computed
+  // while the (sequential) Delaunay insertion runs, off the critical path.
+  ConcurrentNormals normals(usable.xyz, parameters.geometric_index && threads >= 2);
   DelaunayFaces faces;
-  if (!computeDelaunayFaces(usable.xyz, faces, error, progress.stage(Stage::delaunay)))
+  if (!computeDelaunayFaces(
+          usable.xyz, faces, error, threads, progress.stage(Stage::delaunay)))
     return fail(statistics, Failure::internal_error, error);
   if (faces.cancelled)
     return cancelled();
@@ -133,7 +186,10 @@ runPipeline(const PointView& points,
     if (!progress.report(Stage::geometric_index, 0.0))
       return cancelled();
     geometric = computeGeometricIndex(
-        table, usable.xyz, computePointNormals(usable.xyz, threads), threads);
+        table,
+        usable.xyz,
+        normals.started() ? normals.get() : computePointNormals(usable.xyz, threads),
+        threads);
     statistics.seconds.geometric_index = stage.lap();
   }
 

@@ -13,6 +13,7 @@ set(PCL_UFM_TESTS
   test_umbrella_builder
   test_matching_indices
   test_triangle_table
+  test_gabriel_test
   test_mesh_topology
   test_hole_closing
   test_orientation
@@ -58,3 +59,6 @@ add_test(NAME cli_malformed_files
     bash ${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_files.sh
       ${CMAKE_CURRENT_BINARY_DIR}/malformed_work)
 set_tests_properties(cli_malformed_files PROPERTIES TIMEOUT 600)
+
+# The Gabriel test compares with CGAL's own is_Gabriel: this test alone includes CGAL.
+target_link_libraries(test_gabriel_test PRIVATE CGAL::CGAL)

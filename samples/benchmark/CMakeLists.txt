@@ -20,3 +20,8 @@ target_compile_options(ufm_benchmark PRIVATE ${PCL_UFM_WARNINGS})
 add_executable(ufm_bench_sample bench_sample.cpp)
 target_compile_options(ufm_bench_sample PRIVATE ${PCL_UFM_WARNINGS})
 target_link_libraries(ufm_bench_sample PRIVATE pcl_ufm_sample_support)
+
+# The whole reconstruction against CGAL's Delaunay alone, side by side (issue 5).
+add_executable(ufm_bench_floor bench_floor.cpp)
+target_compile_options(ufm_bench_floor PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_bench_floor PRIVATE pcl_ufm pcl_ufm_sample_support CGAL::CGAL)

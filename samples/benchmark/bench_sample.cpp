@@ -2,10 +2,11 @@
 // ufm_bench_sample: makes the clouds of the scale sweep.
 //   ufm_bench_sample subsample INPUT N OUTPUT.xyz [-seed S]
 //     N points of INPUT drawn uniformly at random without replacement (normals kept).
-//   ufm_bench_sample surface MESH N OUTPUT.xyz [-noise F] [-seed S]
+//   ufm_bench_sample surface MESH N OUTPUT.xyz [-noise F | -noise_diagonal G] [-seed S]
 //     N points sampled area-uniformly on MESH's triangles, each moved by isotropic
 //     Gaussian noise of standard deviation F times the expected sample spacing
-//     sqrt(area / N); written with the normal of its triangle.
+//     sqrt(area / N), or G times the diagonal of the mesh's bounding box; written with
+//     the normal of its triangle.
 #include "support/mesh_io.h"
 #include "support/point_cloud_io.h"
 
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <string>
@@ -31,11 +33,12 @@ printHelp(const char* program)
 {
   std::printf(
       "Usage: %s subsample INPUT N OUTPUT.xyz [-seed S]\n"
-      "       %s surface MESH N OUTPUT.xyz [-noise F] [-seed S]\n"
+      "       %s surface MESH N OUTPUT.xyz [-noise F | -noise_diagonal G]\n"
+      "                  [-seed S]\n"
       "subsample: N points of INPUT uniformly at random without replacement.\n"
       "surface:   N points area-uniformly on MESH's triangles, plus isotropic\n"
-      "           Gaussian noise of F x sqrt(area / N) (default F 0.1), with\n"
-      "           the triangle's normal.\n"
+      "           Gaussian noise of F x sqrt(area / N) (default F 0.1), or of G x\n"
+      "           the bounding-box diagonal, with the triangle's normal.\n"
       "Seed default 1. Exit status 0 on success, 1 on bad arguments or files.\n",
       program,
       program);
@@ -101,6 +104,7 @@ sampleSurface(const std::string& mesh_path,
               std::size_t count,
               const std::string& output_path,
               double noise_fraction,
+              bool noise_of_diagonal,
               std::uint64_t seed)
 {
   pcl::PolygonMesh mesh;
@@ -151,7 +155,14 @@ sampleSurface(const std::string& mesh_path,
     return 1;
   }
   const double spacing = std::sqrt(total_area / static_cast<double>(count));
-  const double sigma = noise_fraction * spacing;
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d high = -low;
+  for (const auto& vertex : vertices) {
+    low = low.cwiseMin(vertex.getVector3fMap().cast<double>());
+    high = high.cwiseMax(vertex.getVector3fMap().cast<double>());
+  }
+  const double diagonal = (high - low).norm();
+  const double sigma = noise_fraction * (noise_of_diagonal ? diagonal : spacing);
 
   std::mt19937_64 generator(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -191,11 +202,12 @@ sampleSurface(const std::string& mesh_path,
     return 1;
   }
   std::printf("points: %zu\ntriangles: %zu\narea: %.9g\nexpected spacing: %.6g\n"
-              "noise sigma: %.6g\nseed: %llu\n",
+              "bounding box diagonal: %.6g\nnoise sigma: %.6g\nseed: %llu\n",
               count,
               mesh.polygons.size(),
               total_area,
               spacing,
+              diagonal,
               sigma,
               static_cast<unsigned long long>(seed));
   return 0;
@@ -222,6 +234,7 @@ main(int argc, char** argv)
   }
   std::uint64_t seed = 1;
   double noise_fraction = 0.1;
+  bool noise_of_diagonal = false;
   for (int i = 5; i < argc; ++i) {
     const std::string option = argv[i];
     if (i + 1 >= argc) {
@@ -232,7 +245,8 @@ main(int argc, char** argv)
     if (option == "-seed") {
       seed = std::strtoull(argv[++i], &end, 10);
     }
-    else if (option == "-noise" && mode == "surface") {
+    else if ((option == "-noise" || option == "-noise_diagonal") && mode == "surface") {
+      noise_of_diagonal = option == "-noise_diagonal";
       noise_fraction = std::strtod(argv[++i], &end);
       if (!(noise_fraction >= 0.0))
         end = argv[i];
@@ -250,7 +264,8 @@ main(int argc, char** argv)
     if (mode == "subsample")
       return subsample(argv[2], count, argv[4], seed);
     if (mode == "surface")
-      return sampleSurface(argv[2], count, argv[4], noise_fraction, seed);
+      return sampleSurface(
+          argv[2], count, argv[4], noise_fraction, noise_of_diagonal, seed);
   } catch (const std::exception& exception) {
     std::fprintf(stderr, "error: %s\n", exception.what());
     return 1;
