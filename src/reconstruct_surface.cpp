@@ -225,6 +225,13 @@ runPipeline(const PointView& points,
   // Closed pieces beside the surface (far outliers closed among themselves, say): a
   // watertight mesh with them is still not one surface through the cloud.
   statistics.small_component_points = smallComponentPoints(table, in_mesh).size();
+  // Judged on the final mesh, so that seam cuts and the closing's removals count.
+  statistics.point_status.assign(points.count, PointStatus::not_used);
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+    statistics.point_status[usable.source_index[v]] =
+        !isClosedDisc(table, in_mesh, v) ? PointStatus::open
+        : matching.matched()[v]          ? PointStatus::matched
+                                         : PointStatus::closed;
   for (Triangle& triangle : triangles)
     for (std::uint32_t& corner : triangle)
       corner = usable.source_index[corner];
@@ -260,6 +267,7 @@ reconstructSurface(const PointView& points,
   if (statistics.failed()) {
     triangles.clear();
     statistics.triangles = 0;
+    statistics.point_status.clear();
   }
   statistics.seconds.total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -290,6 +298,18 @@ toString(StopReason reason)
   case StopReason::no_change: return "no change";
   case StopReason::no_progress: return "no progress";
   case StopReason::iteration_cap: return "iteration cap";
+  }
+  return "unknown";
+}
+
+const char*
+toString(PointStatus status)
+{
+  switch (status) {
+  case PointStatus::not_used: return "not used";
+  case PointStatus::matched: return "matched";
+  case PointStatus::closed: return "closed";
+  case PointStatus::open: return "open";
   }
   return "unknown";
 }

@@ -22,7 +22,8 @@ set(PCL_UFM_TESTS
   test_bad_input
   test_determinism
   test_progress_and_limits
-  test_shared_data)
+  test_shared_data
+  test_point_status)
 foreach(name ${PCL_UFM_TESTS})
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${PCL_UFM_WARNINGS})

@@ -4,6 +4,7 @@
 #include <pcl_ufm/export.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,15 @@ enum class StopReason {
   no_change,        ///< no umbrella changed in the last iteration (fixed point)
   no_progress,      ///< matched points did not grow for 5 iterations (oscillation)
   iteration_cap     ///< Parameters::maximum_iterations reached
+};
+
+/** What became of one input point in the output mesh (ReconstructionStatistics::
+ * point_status), for pictures and diagnostics. */
+enum class PointStatus : std::uint8_t {
+  not_used, ///< not a usable point: non-finite, a merged duplicate, or not in setIndices
+  matched,  ///< fully matched by the iteration; its triangles are one closed fan
+  closed,   ///< not matched by the iteration; the closing made its triangles one fan
+  open      ///< its triangles are not one closed fan (a hole's rim, a pinch, or none)
 };
 
 /** Wall-clock seconds spent in each stage of one reconstruction. */
@@ -96,6 +106,11 @@ struct ReconstructionStatistics {
    * met in disagreement. Their corners count in unclosed_points. */
   std::size_t seam_removed_triangles = 0;
 
+  /** One entry per point of the cloud (indexed like the input cloud, whatever
+   * setIndices selected); empty after a failure. The number of `open` entries is
+   * unclosed_points. */
+  std::vector<PointStatus> point_status;
+
   StageTimes seconds;
 
   bool
@@ -110,5 +125,7 @@ PCL_UFM_EXPORT const char*
 toString(Failure failure);
 PCL_UFM_EXPORT const char*
 toString(StopReason reason);
+PCL_UFM_EXPORT const char*
+toString(PointStatus status);
 
 } // namespace pcl_ufm
