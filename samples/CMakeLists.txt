@@ -3,8 +3,12 @@
 add_library(pcl_ufm_sample_support STATIC
   support/point_cloud_io.cpp
   support/ply_reader.cpp
+  support/obj_reader.cpp
+  support/mesh_writers.cpp
   support/mesh_io.cpp
   support/progress_line.cpp
+  support/reconstruction_options.cpp
+  support/reconstruction_report.cpp
   support/synthetic_shapes.cpp)
 target_include_directories(pcl_ufm_sample_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pcl_ufm_sample_support PRIVATE ${PCL_UFM_WARNINGS})

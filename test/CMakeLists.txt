@@ -23,7 +23,8 @@ set(PCL_UFM_TESTS
   test_determinism
   test_progress_and_limits
   test_shared_data
-  test_point_status)
+  test_point_status
+  test_formats)
 foreach(name ${PCL_UFM_TESTS})
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${PCL_UFM_WARNINGS})

@@ -32,6 +32,19 @@ for ext in obj vtk stl off; do
   check "writes .$ext" test $? -eq 0 -a -s "mesh.$ext"
 done
 
+# Formats: ascii PLY on request, an OBJ's vertices as input, normals kept.
+"$UFM_RECONSTRUCT" cloud.xyz mesh_ascii.ply -ascii -quality 0 > /dev/null 2>&1
+check "-ascii writes ascii PLY" grep -qax "format ascii 1.0" mesh_ascii.ply
+check "binary PLY by default" grep -qax "format binary_little_endian 1.0" mesh.ply
+check "PLY keeps the input normals" grep -qax "property float nx" mesh.ply
+"$UFM_RECONSTRUCT" mesh.obj from_obj.ply -quality 0 > from_obj.txt 2>&1
+check "OBJ vertices as input" grep -qx "points: 4000" from_obj.txt
+check "OBJ input gives the same mesh" grep -qx "triangles: 8000" from_obj.txt
+printf 'VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA ascii\n0 0 0\n1 0 0\n0 abc 0\n0 0 1\n' > words.pcd
+"$UFM_RECONSTRUCT" words.pcd out.ply > /dev/null 2> err.txt
+check "ascii PCD with a word is a file error" test $? -eq 1
+check "ascii PCD message names the token" grep -q "'abc' is not a number" err.txt
+
 "$UFM_RECONSTRUCT" -h > help.txt
 check "-h exits 0" test $? -eq 0
 check "-h documents -max_iterations" grep -q "max_iterations" help.txt

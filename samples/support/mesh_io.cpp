@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "support/mesh_io.h"
 
-#include <pcl/io/obj_io.h>
-#include <pcl/io/ply_io.h>
-#include <pcl/io/vtk_io.h>
 #include <pcl/conversions.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/type_traits.h>
 
+#include "support/obj_reader.h"
+#include "support/mesh_writers.h"
 #include "support/ply_reader.h"
 #include "support/point_cloud_io.h"
 
@@ -43,65 +43,6 @@ std::string
 lineContext(std::size_t line_number)
 {
   return "line " + std::to_string(line_number) + ": ";
-}
-
-/** Wavefront OBJ: `v x y z` and `f a b c ...` with a, a/t, a//n or a/t/n corners,
- * 1-based or negative (relative to the last vertex); other statements are ignored. */
-bool
-readObj(std::string_view contents, MeshData& data, std::string& problem)
-{
-  detail::LineCursor lines(contents);
-  std::string_view line;
-  std::vector<std::string_view> tokens;
-  std::vector<std::int64_t> corners;
-  while (lines.next(line)) {
-    detail::splitWhitespace(line, tokens);
-    detail::dropComment(tokens);
-    if (tokens.empty())
-      continue;
-    if (tokens[0] == "v") {
-      double position[3] = {0.0, 0.0, 0.0};
-      if (tokens.size() < 4) {
-        problem = lineContext(lines.lineNumber()) + "a vertex needs x, y and z";
-        return false;
-      }
-      for (std::size_t k = 0; k < 3; ++k)
-        if (!detail::parseReal(tokens[k + 1], position[k])) {
-          problem = lineContext(lines.lineNumber()) + detail::quoted(tokens[k + 1]) +
-                    " is not a number";
-          return false;
-        }
-      data.positions.push_back({static_cast<float>(position[0]),
-                                static_cast<float>(position[1]),
-                                static_cast<float>(position[2])});
-    }
-    else if (tokens[0] == "f") {
-      corners.clear();
-      for (std::size_t i = 1; i < tokens.size(); ++i) {
-        const std::string_view vertex_part = tokens[i].substr(0, tokens[i].find('/'));
-        std::int64_t index = 0;
-        if (!parseInteger(vertex_part, index) || index == 0) {
-          problem = lineContext(lines.lineNumber()) + "bad face corner " +
-                    detail::quoted(tokens[i]) + " (1-based or negative indices)";
-          return false;
-        }
-        // Negative indices count back from the last vertex read so far.
-        const auto vertex_count = static_cast<std::int64_t>(data.positions.size());
-        const std::int64_t zero_based = index > 0 ? index - 1 : vertex_count + index;
-        if (zero_based < 0) {
-          problem = lineContext(lines.lineNumber()) + "relative index " +
-                    std::to_string(index) + " reaches before the first vertex";
-          return false;
-        }
-        corners.push_back(zero_based);
-      }
-      if (!detail::appendPolygonFan(corners, data.triangles, problem)) {
-        problem = lineContext(lines.lineNumber()) + problem;
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 /** Object File Format: `OFF`, `V F E`, V vertex lines, F face lines `k i0 ... ik-1`
@@ -495,8 +436,68 @@ readVtkCells(detail::TokenCursor& tokens,
   return true;
 }
 
+/** After `POINT_DATA`: its count, then NORMALS and COLOR_SCALARS (3 components) in
+ * ascii as our writer puts them; reading stops at any other attribute. */
+bool
+readVtkPointData(detail::TokenCursor& tokens, MeshData& data, std::string& problem)
+{
+  std::string_view token;
+  std::int64_t count = 0;
+  if (!tokens.next(token) || !parseInteger(token, count) ||
+      count != static_cast<std::int64_t>(data.positions.size())) {
+    problem = lineContext(tokens.lineNumber()) +
+              "POINT_DATA count differs from the number of points";
+    return false;
+  }
+  const auto readTriples = [&](std::vector<Vector3f>& values) {
+    // Bounded by the data: a value takes at least 2 bytes.
+    if (data.positions.size() > (tokens.remainingBytes() + 1) / 6)
+      return false;
+    values.resize(data.positions.size());
+    for (Vector3f& value : values)
+      for (float& component : value) {
+        double real = 0.0;
+        if (!tokens.next(token) || !detail::parseReal(token, real))
+          return false;
+        component = static_cast<float>(real);
+      }
+    return true;
+  };
+  while (tokens.peek(token) && (token == "NORMALS" || token == "COLOR_SCALARS")) {
+    const bool normals = token == "NORMALS";
+    std::string_view name, kind;
+    tokens.next(token);
+    if (!tokens.next(name) || !tokens.next(kind) || (!normals && kind != "3")) {
+      problem = lineContext(tokens.lineNumber()) + "bad " + std::string(token) + " line";
+      return false;
+    }
+    std::vector<Vector3f> values;
+    if (!readTriples(values)) {
+      problem = lineContext(tokens.lineNumber()) + "bad or missing " +
+                std::string(normals ? "normal" : "colour") + " values";
+      return false;
+    }
+    if (normals) {
+      data.normals = std::move(values);
+      data.has_normals = std::all_of(data.normals.begin(), data.normals.end(), [](const Vector3f& n) {
+        return std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]);
+      });
+    }
+    else {
+      data.colours.resize(values.size());
+      for (std::size_t i = 0; i < values.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+          data.colours[i][k] = static_cast<std::uint8_t>(
+              std::clamp(std::round(values[i][k] * 255.0f), 0.0f, 255.0f));
+      data.has_colours = true;
+    }
+  }
+  return true;
+}
+
 /** Legacy ASCII VTK POLYDATA: POINTS, and POLYGONS / TRIANGLE_STRIPS as triangles;
- * VERTICES and LINES are skipped; attributes (POINT_DATA, CELL_DATA) end reading. */
+ * VERTICES and LINES are skipped; POINT_DATA's NORMALS and COLOR_SCALARS are read; other
+ * attributes end reading. */
 bool
 readVtk(std::string_view contents, MeshData& data, std::string& problem)
 {
@@ -592,7 +593,12 @@ readVtk(std::string_view contents, MeshData& data, std::string& problem)
         }
       }
     }
-    else if (keyword == "POINT_DATA" || keyword == "CELL_DATA") {
+    else if (keyword == "POINT_DATA") {
+      if (!readVtkPointData(tokens, data, problem))
+        return false;
+      break;
+    }
+    else if (keyword == "CELL_DATA") {
       break;
     }
     else if (keyword == "FIELD") {
@@ -640,23 +646,55 @@ readVtk(std::string_view contents, MeshData& data, std::string& problem)
   return true;
 }
 
+/** Copies \a data into a cloud of \a PointT; the fields a type lacks are ignored. */
+template <typename PointT>
 void
-toPolygonMesh(const MeshData& data, pcl::PolygonMesh& mesh)
+fillVertices(const MeshData& data, pcl::PolygonMesh& mesh)
 {
-  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::PointCloud<PointT> vertices;
   vertices.resize(data.positions.size());
   bool dense = true;
   for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    PointT& vertex = vertices[i];
     const Vector3f& position = data.positions[i];
-    vertices[i] = pcl::PointXYZ(position[0], position[1], position[2]);
+    vertex.x = position[0];
+    vertex.y = position[1];
+    vertex.z = position[2];
+    if constexpr (pcl::traits::has_normal_v<PointT>) {
+      vertex.normal_x = data.normals[i][0];
+      vertex.normal_y = data.normals[i][1];
+      vertex.normal_z = data.normals[i][2];
+      vertex.curvature = 0.0f;
+    }
+    if constexpr (pcl::traits::has_color_v<PointT>) {
+      vertex.r = data.colours[i][0];
+      vertex.g = data.colours[i][1];
+      vertex.b = data.colours[i][2];
+      vertex.a = 255;
+    }
     dense = dense && std::isfinite(position[0]) && std::isfinite(position[1]) &&
             std::isfinite(position[2]);
   }
   vertices.width = static_cast<std::uint32_t>(vertices.size());
   vertices.height = 1;
   vertices.is_dense = dense;
-  mesh = pcl::PolygonMesh();
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
+}
+
+void
+toPolygonMesh(const MeshData& data, pcl::PolygonMesh& mesh)
+{
+  mesh = pcl::PolygonMesh();
+  const bool normals = data.has_normals && data.normals.size() == data.positions.size();
+  const bool colours = data.has_colours && data.colours.size() == data.positions.size();
+  if (normals && colours)
+    fillVertices<pcl::PointXYZRGBNormal>(data, mesh);
+  else if (normals)
+    fillVertices<pcl::PointNormal>(data, mesh);
+  else if (colours)
+    fillVertices<pcl::PointXYZRGB>(data, mesh);
+  else
+    fillVertices<pcl::PointXYZ>(data, mesh);
   mesh.polygons.resize(data.triangles.size());
   for (std::size_t t = 0; t < data.triangles.size(); ++t) {
     const Triangle& triangle = data.triangles[t];
@@ -667,12 +705,42 @@ toPolygonMesh(const MeshData& data, pcl::PolygonMesh& mesh)
 // ---------------------------------------------------------------------------------
 // Writing
 
-/** The mesh's vertex positions; checks the fields and the data size first because
- * pcl::fromPCLPointCloud2 trusts both. */
+const pcl::PCLPointField*
+findFloatField(const pcl::PCLPointCloud2& blob, const char* name)
+{
+  for (const pcl::PCLPointField& field : blob.fields)
+    if (field.name == name && field.datatype == pcl::PCLPointField::FLOAT32 &&
+        field.count == 1 && field.offset + 4u <= blob.point_step)
+      return &field;
+  return nullptr;
+}
+
+/** The packed colour field (rgb or rgba: 4 bytes, blue in the lowest). */
+const pcl::PCLPointField*
+findColourField(const pcl::PCLPointCloud2& blob)
+{
+  for (const pcl::PCLPointField& field : blob.fields)
+    if ((field.name == "rgb" || field.name == "rgba") && field.count == 1 &&
+        (field.datatype == pcl::PCLPointField::FLOAT32 ||
+         field.datatype == pcl::PCLPointField::UINT32) &&
+        field.offset + 4u <= blob.point_step)
+      return &field;
+  return nullptr;
+}
+
+float
+floatAt(const std::uint8_t* point, const pcl::PCLPointField& field)
+{
+  float value = 0.0f;
+  std::memcpy(&value, point + field.offset, sizeof(value));
+  return value;
+}
+
+/** The mesh as plain arrays: positions, normals and colours where the cloud has them
+ * (normal_x/y/z, rgb/rgba), polygons fan-triangulated. Checks the fields, the data size
+ * and the indices first, because pcl::fromPCLPointCloud2 trusts all of them. */
 bool
-meshVertices(const pcl::PolygonMesh& mesh,
-             pcl::PointCloud<pcl::PointXYZ>& vertices,
-             std::string& problem)
+toMeshData(const pcl::PolygonMesh& mesh, MeshData& data, std::string& problem)
 {
   const pcl::PCLPointCloud2& blob = mesh.cloud;
   const std::uint64_t width = blob.width, height = blob.height;
@@ -680,225 +748,87 @@ meshVertices(const pcl::PolygonMesh& mesh,
     problem = "the mesh has no vertices";
     return false;
   }
-  for (const char* name : {"x", "y", "z"}) {
-    const auto field =
-        std::find_if(blob.fields.begin(),
-                     blob.fields.end(),
-                     [name](const pcl::PCLPointField& f) { return f.name == name; });
-    if (field == blob.fields.end() || field->datatype != pcl::PCLPointField::FLOAT32 ||
-        field->count != 1 || field->offset + 4u > blob.point_step) {
-      problem = std::string("the mesh's cloud has no float32 '") + name + "' field";
+  const pcl::PCLPointField* position[3] = {
+      findFloatField(blob, "x"), findFloatField(blob, "y"), findFloatField(blob, "z")};
+  for (int k = 0; k < 3; ++k)
+    if (!position[k]) {
+      problem = std::string("the mesh's cloud has no float32 '") + "xyz"[k] + "' field";
       return false;
     }
-  }
   if (static_cast<std::uint64_t>(blob.row_step) < width * blob.point_step ||
       (height - 1) * blob.row_step + width * blob.point_step > blob.data.size()) {
     problem = "the mesh's cloud data is smaller than its width x height points";
     return false;
   }
-  pcl::fromPCLPointCloud2(blob, vertices);
-  return true;
-}
-
-bool
-checkPolygons(const pcl::PolygonMesh& mesh,
-              std::size_t vertex_count,
-              std::string& problem)
-{
+  const pcl::PCLPointField* normal[3] = {findFloatField(blob, "normal_x"),
+                                         findFloatField(blob, "normal_y"),
+                                         findFloatField(blob, "normal_z")};
+  const pcl::PCLPointField* colour = findColourField(blob);
+  data = MeshData();
+  data.has_normals = normal[0] && normal[1] && normal[2];
+  data.has_colours = colour != nullptr;
+  const std::size_t count = static_cast<std::size_t>(width * height);
+  data.positions.reserve(count);
+  for (std::uint64_t row = 0; row < height; ++row)
+    for (std::uint64_t column = 0; column < width; ++column) {
+      const std::uint8_t* point =
+          blob.data.data() + row * blob.row_step + column * blob.point_step;
+      data.positions.push_back({floatAt(point, *position[0]),
+                                floatAt(point, *position[1]),
+                                floatAt(point, *position[2])});
+      if (data.has_normals)
+        data.normals.push_back({floatAt(point, *normal[0]),
+                                floatAt(point, *normal[1]),
+                                floatAt(point, *normal[2])});
+      if (data.has_colours) {
+        std::uint32_t packed = 0;
+        std::memcpy(&packed, point + colour->offset, sizeof(packed));
+        data.colours.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xffu),
+                                static_cast<std::uint8_t>((packed >> 8) & 0xffu),
+                                static_cast<std::uint8_t>(packed & 0xffu)});
+      }
+    }
+  std::vector<std::int64_t> corners;
   for (std::size_t p = 0; p < mesh.polygons.size(); ++p) {
-    const auto& corners = mesh.polygons[p].vertices;
-    if (corners.size() < 3) {
-      problem = "polygon " + std::to_string(p) + " has only " +
-                std::to_string(corners.size()) + " vertices";
+    corners.assign(mesh.polygons[p].vertices.begin(), mesh.polygons[p].vertices.end());
+    if (!detail::appendPolygonFan(corners, data.triangles, problem)) {
+      problem = "polygon " + std::to_string(p) + ": " + problem;
       return false;
     }
-    for (const auto corner : corners)
-      if (corner < 0 || static_cast<std::size_t>(corner) >= vertex_count) {
-        problem = "polygon " + std::to_string(p) + " refers to vertex " +
-                  std::to_string(corner) + " but the mesh has " +
-                  std::to_string(vertex_count) + " vertices";
-        return false;
-      }
   }
-  return true;
-}
-
-/** Opens the file for writing once to get a clear message (PCL's OBJ writer reports
- * success even when it cannot open the file). Leaves an empty file. */
-bool
-checkWritable(const std::string& path, std::string& problem)
-{
-  errno = 0;
-  std::ofstream probe(path, std::ios::binary | std::ios::trunc);
-  if (!probe) {
-    problem = std::string("cannot open the file for writing: ") + std::strerror(errno);
-    return false;
-  }
-  return true;
-}
-
-/** After a PCL writer: the file must exist and hold something. */
-bool
-checkWritten(const std::string& path,
-             const char* writer,
-             int result,
-             std::string& problem)
-{
-  std::error_code size_error;
-  const auto size = std::filesystem::file_size(path, size_error);
-  if (result != 0 || size_error || size == 0) {
-    problem =
-        std::string(writer) + " failed (return code " + std::to_string(result) + ")";
-    return false;
-  }
-  return true;
-}
-
-bool
-writeBytes(const std::string& path, const std::string& bytes, std::string& problem)
-{
-  errno = 0;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    problem = std::string("cannot open the file for writing: ") + std::strerror(errno);
-    return false;
-  }
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) {
-    problem = std::string("writing the file failed: ") + std::strerror(errno);
-    return false;
-  }
-  return true;
-}
-
-void
-appendLittleEndian(std::string& bytes, std::uint32_t word)
-{
-  for (int shift = 0; shift < 32; shift += 8)
-    bytes.push_back(static_cast<char>((word >> shift) & 0xffu));
-}
-
-void
-appendLittleEndian(std::string& bytes, float value)
-{
-  std::uint32_t word = 0;
-  std::memcpy(&word, &value, sizeof(word));
-  appendLittleEndian(bytes, word);
-}
-
-/** Binary STL; polygons with more than 3 corners are fan-triangulated. */
-bool
-writeStl(const std::string& path,
-         const pcl::PointCloud<pcl::PointXYZ>& vertices,
-         const pcl::PolygonMesh& mesh,
-         std::string& problem)
-{
-  std::uint64_t triangle_count = 0;
-  for (const pcl::Vertices& polygon : mesh.polygons)
-    triangle_count += polygon.vertices.size() - 2;
-  if (triangle_count > std::numeric_limits<std::uint32_t>::max()) {
-    problem = "too many triangles for STL";
-    return false;
-  }
-  std::string bytes;
-  bytes.reserve(84 + 50 * static_cast<std::size_t>(triangle_count));
-  // Must not start with "solid", which would mark ASCII STL.
-  std::string header = "binary STL written by pcl_ufm";
-  header.resize(80, ' ');
-  bytes += header;
-  appendLittleEndian(bytes, static_cast<std::uint32_t>(triangle_count));
-  for (const pcl::Vertices& polygon : mesh.polygons)
-    for (std::size_t i = 1; i + 1 < polygon.vertices.size(); ++i) {
-      // Indices were checked by checkPolygons().
-      const auto at = [&](std::size_t k) {
-        return &vertices[static_cast<std::size_t>(polygon.vertices[k])];
-      };
-      const pcl::PointXYZ* corner[3] = {at(0), at(i), at(i + 1)};
-      const double u[3] = {double(corner[1]->x) - corner[0]->x,
-                           double(corner[1]->y) - corner[0]->y,
-                           double(corner[1]->z) - corner[0]->z};
-      const double v[3] = {double(corner[2]->x) - corner[0]->x,
-                           double(corner[2]->y) - corner[0]->y,
-                           double(corner[2]->z) - corner[0]->z};
-      double normal[3] = {u[1] * v[2] - u[2] * v[1],
-                          u[2] * v[0] - u[0] * v[2],
-                          u[0] * v[1] - u[1] * v[0]};
-      const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] +
-                                      normal[2] * normal[2]);
-      for (double& component : normal)
-        component = length > 0.0 && std::isfinite(length) ? component / length : 0.0;
-      for (const double component : normal)
-        appendLittleEndian(bytes, static_cast<float>(component));
-      for (const pcl::PointXYZ* point : corner) {
-        appendLittleEndian(bytes, point->x);
-        appendLittleEndian(bytes, point->y);
-        appendLittleEndian(bytes, point->z);
-      }
-      bytes.append(2, '\0'); // attribute byte count
-    }
-  return writeBytes(path, bytes, problem);
-}
-
-bool
-writeOff(const std::string& path,
-         const pcl::PointCloud<pcl::PointXYZ>& vertices,
-         const pcl::PolygonMesh& mesh,
-         std::string& problem)
-{
-  std::string text = "OFF\n" + std::to_string(vertices.size()) + " " +
-                     std::to_string(mesh.polygons.size()) + " 0\n";
-  char line[128];
-  for (const pcl::PointXYZ& point : vertices) {
-    const int length = std::snprintf(
-        line, sizeof(line), "%.9g %.9g %.9g\n", point.x, point.y, point.z);
-    text.append(line, static_cast<std::size_t>(std::max(length, 0)));
-  }
-  for (const pcl::Vertices& polygon : mesh.polygons) {
-    text += std::to_string(polygon.vertices.size());
-    for (const auto corner : polygon.vertices) {
-      text += ' ';
-      text += std::to_string(corner);
-    }
-    text += '\n';
-  }
-  return writeBytes(path, text, problem);
+  return detail::checkTriangleIndices(data, problem);
 }
 
 } // namespace
 
 bool
-saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error)
+saveMesh(const std::string& path,
+         const pcl::PolygonMesh& mesh,
+         std::string& error,
+         bool ascii_ply)
 {
   const std::string extension = fileExtension(path);
   std::string problem;
-  pcl::PointCloud<pcl::PointXYZ> vertices;
+  MeshData data;
   bool ok = false;
   if (extension != ".ply" && extension != ".obj" && extension != ".vtk" &&
       extension != ".stl" && extension != ".off")
     problem = "unknown mesh extension '" + extension +
               "' (use .ply, .obj, .vtk, .stl or .off)";
-  else if (!meshVertices(mesh, vertices, problem) ||
-           !checkPolygons(mesh, vertices.size(), problem))
+  else if (!toMeshData(mesh, data, problem))
     ok = false;
-  else if (checkWritable(path, problem)) {
-    // 9 significant digits keep float coordinates exact (PCL's default is 5).
+  else {
     try {
-      if (extension == ".stl")
-        ok = writeStl(path, vertices, mesh, problem);
-      else if (extension == ".off")
-        ok = writeOff(path, vertices, mesh, problem);
-      else if (extension == ".ply")
-        ok = checkWritten(path,
-                          "PCL's binary PLY writer",
-                          pcl::io::savePLYFileBinary(path, mesh),
-                          problem);
+      if (extension == ".ply")
+        ok = detail::writePly(path, data, ascii_ply, problem);
       else if (extension == ".obj")
-        ok = checkWritten(
-            path, "PCL's OBJ writer", pcl::io::saveOBJFile(path, mesh, 9), problem);
+        ok = detail::writeObj(path, data, problem);
+      else if (extension == ".off")
+        ok = detail::writeOff(path, data, problem);
+      else if (extension == ".stl")
+        ok = detail::writeStl(path, data, problem);
       else
-        ok = checkWritten(
-            path, "PCL's VTK writer", pcl::io::saveVTKFile(path, mesh, 9), problem);
+        ok = detail::writeVtk(path, data, problem);
     }
     catch (const std::exception& exception) {
       problem = std::string("writing failed: ") + exception.what();
@@ -928,7 +858,7 @@ loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error)
         if (extension == ".ply")
           ok = detail::readPly(contents, true, data, problem);
         else if (extension == ".obj")
-          ok = readObj(contents, data, problem);
+          ok = detail::readObj(contents, data, problem);
         else if (extension == ".off")
           ok = readOff(contents, data, problem);
         else if (extension == ".stl")

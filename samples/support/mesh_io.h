@@ -8,14 +8,22 @@
 namespace pcl_ufm {
 namespace samples {
 
-/** Writes \a mesh by the extension of \a path: .ply (binary), .obj, .vtk (legacy), .stl
- * (binary), .off. Coordinates keep full float precision. Returns false with a readable
- * \a error on an unknown extension or a failed write (every writer's result checked). */
+/** Writes \a mesh by the extension of \a path: .ply (binary little endian, or ascii
+ * with \a ascii_ply), .obj, .vtk (legacy, PCL's writer), .stl (binary), .off.
+ * Coordinates keep full float precision; polygons are fan-triangulated. The vertices'
+ * normals (normal_x/y/z) and colours (rgb/rgba) go where the format has them: PLY (nx
+ * ny nz, red green blue), OBJ (vn, and `v x y z r g b`), VTK (POINT_DATA); OFF and STL
+ * get positions only. Returns false with a readable \a error on an unknown extension,
+ * a malformed mesh or a failed write. */
 bool
-saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error);
+saveMesh(const std::string& path,
+         const pcl::PolygonMesh& mesh,
+         std::string& error,
+         bool ascii_ply = false);
 
-/** Reads a triangle mesh from .ply, .obj, .off, .vtk or .stl into \a mesh (cloud with
- * x y z). Returns false with a readable \a error. */
+/** Reads a triangle mesh from .ply, .obj, .off, .vtk or .stl into \a mesh: a cloud
+ * with x y z, plus normal_x/y/z and rgb where the file has them for every vertex (PLY,
+ * OBJ). Returns false with a readable \a error. */
 bool
 loadMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error);
 

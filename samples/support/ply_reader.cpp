@@ -730,23 +730,37 @@ recordContext(const PlyElement& element, std::uint64_t record)
          std::to_string(element.count) + ": ";
 }
 
+/** A colour value as 0-255: integers as they are, reals (0-1) scaled; clamped. */
+std::uint8_t
+colourComponent(double value, bool is_real)
+{
+  const double scaled = is_real ? value * 255.0 : value;
+  if (!(scaled > 0.0))
+    return 0;
+  return static_cast<std::uint8_t>(std::min(255.0, std::round(scaled)));
+}
+
 bool
 readVertexElement(const PlyElement& element,
                   PlyValueReader& reader,
                   MeshData& data,
                   std::string& problem)
 {
-  // Slot of each property: 0-2 position, 3-5 normal, -1 not needed.
-  static const char* const kSlotNames[6][2] = {{"x", "x"},
+  // Slot of each property: 0-2 position, 3-5 normal, 6-8 colour, -1 not needed.
+  static const char* const kSlotNames[9][2] = {{"x", "x"},
                                                {"y", "y"},
                                                {"z", "z"},
                                                {"nx", "normal_x"},
                                                {"ny", "normal_y"},
-                                               {"nz", "normal_z"}};
+                                               {"nz", "normal_z"},
+                                               {"red", "diffuse_red"},
+                                               {"green", "diffuse_green"},
+                                               {"blue", "diffuse_blue"}};
   std::vector<int> slot_of_property(element.properties.size(), -1);
-  bool slot_found[6] = {false, false, false, false, false, false};
+  bool slot_found[9] = {false, false, false, false, false, false, false, false, false};
+  bool colour_is_real = false;
   for (std::size_t p = 0; p < element.properties.size(); ++p)
-    for (int slot = 0; slot < 6; ++slot) {
+    for (int slot = 0; slot < 9; ++slot) {
       const PlyProperty& property = element.properties[p];
       if (!slot_found[slot] && (property.name == kSlotNames[slot][0] ||
                                 property.name == kSlotNames[slot][1])) {
@@ -756,6 +770,7 @@ readVertexElement(const PlyElement& element,
         }
         slot_of_property[p] = slot;
         slot_found[slot] = true;
+        colour_is_real = colour_is_real || (slot >= 6 && !isIntegerType(property.value_type));
       }
     }
   if (!slot_found[0] || !slot_found[1] || !slot_found[2]) {
@@ -763,13 +778,16 @@ readVertexElement(const PlyElement& element,
     return false;
   }
   const bool with_normals = slot_found[3] && slot_found[4] && slot_found[5];
+  const bool with_colours = slot_found[6] && slot_found[7] && slot_found[8];
   // Bounded: checkElementFits() has compared the count with the data present.
   data.positions.reserve(static_cast<std::size_t>(element.count));
   if (with_normals)
     data.normals.reserve(static_cast<std::size_t>(element.count));
+  if (with_colours)
+    data.colours.reserve(static_cast<std::size_t>(element.count));
   bool all_normals_finite = true;
   for (std::uint64_t record = 0; record < element.count; ++record) {
-    double values[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double values[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const PlyProperty& property = element.properties[p];
       const bool ok =
@@ -792,7 +810,12 @@ readVertexElement(const PlyElement& element,
                            std::isfinite(normal[1]) && std::isfinite(normal[2]);
       data.normals.push_back(normal);
     }
+    if (with_colours)
+      data.colours.push_back({colourComponent(values[6], colour_is_real),
+                              colourComponent(values[7], colour_is_real),
+                              colourComponent(values[8], colour_is_real)});
   }
+  data.has_colours = with_colours;
   data.has_normals = with_normals && all_normals_finite;
   return true;
 }

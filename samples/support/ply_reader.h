@@ -19,13 +19,18 @@ namespace detail {
 using Vector3f = std::array<float, 3>;
 using Triangle = std::array<std::uint32_t, 3>;
 
-/** Vertices, optional normals and triangles as read from a file. */
+using Colour = std::array<std::uint8_t, 3>;
+
+/** Vertices, optional normals and colours, and triangles as read from a file. */
 struct MeshData {
   std::vector<Vector3f> positions;
   /** One per position when has_normals, else empty. */
   std::vector<Vector3f> normals;
   /** True when every vertex has a normal with finite components. */
   bool has_normals = false;
+  /** Red, green, blue (0-255) per position when has_colours, else empty. */
+  std::vector<Colour> colours;
+  bool has_colours = false;
   /** Polygons fan-triangulated, strips decoded; indices into positions. */
   std::vector<Triangle> triangles;
 };
@@ -150,8 +155,9 @@ bool
 checkTriangleIndices(const MeshData& data, std::string& problem);
 
 /** Parses a PLY file (ascii, binary little or big endian) held in \a contents: the
- * vertex element's x, y, z (any scalar type) and nx, ny, nz or normal_x, normal_y,
- * normal_z; with \a read_faces also the face element's vertex_indices / vertex_index
+ * vertex element's x, y, z (any scalar type), nx, ny, nz or normal_x, normal_y,
+ * normal_z, and red, green, blue (or diffuse_red, ...; integers 0-255 or reals 0-1);
+ * with \a read_faces also the face element's vertex_indices / vertex_index
  * list (fan-triangulated) and a tristrips element. Without \a read_faces, reading stops
  * after the vertex element. Declared sizes are checked against the data present
  * before anything is reserved. */

@@ -3,7 +3,10 @@
 
 #include <pcl/io/pcd_io.h>
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
+#include <pcl/type_traits.h>
 
+#include "support/obj_reader.h"
 #include "support/ply_reader.h"
 
 #include <algorithm>
@@ -26,59 +29,67 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+template <typename PointT>
 void
-fillCloud(const detail::MeshData& data,
-          pcl::PointCloud<pcl::PointNormal>& cloud,
-          bool& has_normals)
+fillCloud(const detail::MeshData& data, pcl::PointCloud<PointT>& cloud)
 {
   cloud.clear();
   cloud.resize(data.positions.size());
   const bool normals_read = data.normals.size() == data.positions.size();
+  const bool colours_read = data.has_colours && data.colours.size() == data.positions.size();
   bool dense = true;
   for (std::size_t i = 0; i < data.positions.size(); ++i) {
-    pcl::PointNormal& point = cloud[i];
+    PointT& point = cloud[i];
     point.x = data.positions[i][0];
     point.y = data.positions[i][1];
     point.z = data.positions[i][2];
-    point.normal_x = normals_read ? data.normals[i][0] : kNaN;
-    point.normal_y = normals_read ? data.normals[i][1] : kNaN;
-    point.normal_z = normals_read ? data.normals[i][2] : kNaN;
-    point.curvature = 0.0f;
+    if constexpr (pcl::traits::has_normal_v<PointT>) {
+      point.normal_x = normals_read ? data.normals[i][0] : kNaN;
+      point.normal_y = normals_read ? data.normals[i][1] : kNaN;
+      point.normal_z = normals_read ? data.normals[i][2] : kNaN;
+      point.curvature = 0.0f;
+    }
+    if constexpr (pcl::traits::has_color_v<PointT>) {
+      point.r = colours_read ? data.colours[i][0] : 255;
+      point.g = colours_read ? data.colours[i][1] : 255;
+      point.b = colours_read ? data.colours[i][2] : 255;
+      point.a = 255;
+    }
     dense = dense && std::isfinite(point.x) && std::isfinite(point.y) &&
             std::isfinite(point.z);
   }
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
   cloud.is_dense = dense;
-  has_normals = data.has_normals;
 }
 
 bool
-loadPly(const std::string& path,
-        pcl::PointCloud<pcl::PointNormal>& cloud,
-        bool& has_normals,
-        std::string& problem)
+loadPly(const std::string& path, detail::MeshData& data, std::string& problem)
 {
   std::string contents;
-  detail::MeshData data;
+  return detail::readFileContents(path, contents, problem) &&
+         detail::readPly(contents, false, data, problem);
+}
+
+/** The `v` lines (with colours, and `vn` normals when one per vertex) of an OBJ. */
+bool
+loadObj(const std::string& path, detail::MeshData& data, std::string& problem)
+{
+  std::string contents;
   if (!detail::readFileContents(path, contents, problem) ||
-      !detail::readPly(contents, false, data, problem))
+      !detail::readObj(contents, data, problem))
     return false;
-  fillCloud(data, cloud, has_normals);
+  data.triangles.clear();
   return true;
 }
 
 /** `x y z [nx ny nz]` per line; '#' starts a comment. */
 bool
-loadXyz(const std::string& path,
-        pcl::PointCloud<pcl::PointNormal>& cloud,
-        bool& has_normals,
-        std::string& problem)
+loadXyz(const std::string& path, detail::MeshData& data, std::string& problem)
 {
   std::string contents;
   if (!detail::readFileContents(path, contents, problem))
     return false;
-  detail::MeshData data;
   // Bounded by the data: at most one point per line.
   const auto line_count = std::count(contents.begin(), contents.end(), '\n') + 1;
   data.positions.reserve(static_cast<std::size_t>(line_count));
@@ -125,7 +136,6 @@ loadXyz(const std::string& path,
     return false;
   }
   data.has_normals = every_point_has_normal;
-  fillCloud(data, cloud, has_normals);
   return true;
 }
 
@@ -162,6 +172,19 @@ checkField(const pcl::PCLPointField& field,
   return true;
 }
 
+/** The packed colour field of a PCD (rgb or rgba, 4 bytes). */
+const pcl::PCLPointField*
+findColourField(const pcl::PCLPointCloud2& blob)
+{
+  for (const pcl::PCLPointField& field : blob.fields)
+    if ((field.name == "rgb" || field.name == "rgba") && field.count == 1 &&
+        (field.datatype == pcl::PCLPointField::FLOAT32 ||
+         field.datatype == pcl::PCLPointField::UINT32) &&
+        static_cast<std::size_t>(field.offset) + 4 <= blob.point_step)
+      return &field;
+  return nullptr;
+}
+
 double
 readField(const std::uint8_t* point, const pcl::PCLPointField& field)
 {
@@ -184,6 +207,59 @@ littleEndianWord(const char* bytes)
          (static_cast<std::uint32_t>(b[3]) << 24);
 }
 
+/** Checks ascii PCD data strictly: one point per non-empty line, each with one token
+ * per value, each a number of its field's type, and as many points as declared. PCL's
+ * reader accepts anything: where `istringstream >> value` fails it falls back to
+ * atof(), which gives 0 for a word and 1.5 for "1.5abc", without a message. */
+bool
+checkAsciiPcdData(std::string_view data,
+                  std::size_t first_line_number,
+                  const std::vector<char>& value_types,
+                  std::uint64_t declared_points,
+                  std::string& problem)
+{
+  detail::LineCursor lines(data);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  std::uint64_t points = 0;
+  while (lines.next(line)) {
+    detail::splitWhitespace(line, tokens);
+    if (tokens.empty())
+      continue;
+    const std::string where =
+        "PCD data line " + std::to_string(first_line_number + lines.lineNumber() - 1) +
+        ": ";
+    if (tokens.size() != value_types.size()) {
+      problem = where + "expected " + std::to_string(value_types.size()) +
+                " values, found " + std::to_string(tokens.size());
+      return false;
+    }
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      double real = 0.0;
+      std::int64_t integer = 0;
+      // Real fields may be nan or inf (PCL writes "nan"); integer fields may not.
+      const bool ok = value_types[i] == 'F'
+                          ? detail::parseReal(tokens[i], real)
+                          : detail::parseInteger(tokens[i], integer) &&
+                                (value_types[i] == 'I' || integer >= 0);
+      if (!ok) {
+        problem = where + detail::quoted(tokens[i]) + " is not " +
+                  (value_types[i] == 'F'   ? "a number"
+                   : value_types[i] == 'I' ? "an integer"
+                                           : "an unsigned integer");
+        return false;
+      }
+    }
+    ++points;
+  }
+  if (points != declared_points) {
+    problem = "the PCD header declares " + std::to_string(declared_points) +
+              " points but the data has " + std::to_string(points);
+    return false;
+  }
+  return true;
+}
+
 /** Checks a PCD header and that its data can be there, before PCL's reader sees the
  * file: PCL 1.13 crashes on some malformed headers (an unknown keyword, a missing
  * FIELDS line) and allocates whatever POINTS declares. */
@@ -197,6 +273,7 @@ checkPcdFile(std::string_view contents,
   std::vector<std::string_view> tokens;
   std::vector<std::int64_t> sizes, counts;
   std::size_t field_count = 0, type_count = 0;
+  std::vector<char> types;
   std::int64_t width = -1, height = 1, points = -1;
   std::string data_kind;
   bool types_valid = true;
@@ -230,9 +307,12 @@ checkPcdFile(std::string_view contents,
     }
     else if (keyword == "TYPE") {
       type_count = tokens.size() - 1;
-      for (std::size_t i = 1; i < tokens.size(); ++i)
+      types.clear();
+      for (std::size_t i = 1; i < tokens.size(); ++i) {
         types_valid =
             types_valid && (tokens[i] == "I" || tokens[i] == "U" || tokens[i] == "F");
+        types.push_back(tokens[i][0]);
+      }
       ok = type_count > 0 && types_valid;
     }
     else if (keyword == "COUNT") {
@@ -308,6 +388,17 @@ checkPcdFile(std::string_view contents,
     problem = too_small;
     return false;
   }
+  if (data_kind == "ascii") {
+    std::vector<char> value_types;
+    for (std::size_t i = 0; i < field_count; ++i)
+      value_types.insert(value_types.end(), static_cast<std::size_t>(counts[i]), types[i]);
+    if (!checkAsciiPcdData(contents.substr(contents.size() - remaining),
+                           lines.lineNumber() + 1,
+                           value_types,
+                           declared,
+                           problem))
+      return false;
+  }
   if (data_kind == "binary_compressed") {
     const char* data = contents.data() + (contents.size() - remaining);
     if (remaining < 8) {
@@ -332,8 +423,9 @@ checkPcdFile(std::string_view contents,
  * float32 x, y, z and normals, where pcl::fromPCLPointCloud2 needs exact types. */
 bool
 loadPcd(const std::string& path,
-        pcl::PointCloud<pcl::PointNormal>& cloud,
-        bool& has_normals,
+        detail::MeshData& data,
+        std::uint32_t& width_out,
+        std::uint32_t& height_out,
         std::string& problem)
 {
   std::uint64_t declared_points = 0;
@@ -391,10 +483,12 @@ loadPcd(const std::string& path,
     problem = "the point data is smaller than width x height points";
     return false;
   }
-  detail::MeshData data;
+  const pcl::PCLPointField* colour = findColourField(blob);
   data.positions.reserve(static_cast<std::size_t>(width * height));
   if (with_normals)
     data.normals.reserve(static_cast<std::size_t>(width * height));
+  if (colour)
+    data.colours.reserve(static_cast<std::size_t>(width * height));
   bool normals_finite = true;
   for (std::uint64_t row = 0; row < height; ++row)
     for (std::uint64_t column = 0; column < width; ++column) {
@@ -412,12 +506,19 @@ loadPcd(const std::string& path,
                          std::isfinite(value[1]) && std::isfinite(value[2]);
         data.normals.push_back(value);
       }
+      if (colour) {
+        // PCL packs rgb as 0x00RRGGBB (rgba: alpha on top) in a float or uint32.
+        std::uint32_t packed = 0;
+        std::memcpy(&packed, point + colour->offset, sizeof(packed));
+        data.colours.push_back({static_cast<std::uint8_t>((packed >> 16) & 0xffu),
+                                static_cast<std::uint8_t>((packed >> 8) & 0xffu),
+                                static_cast<std::uint8_t>(packed & 0xffu)});
+      }
     }
   data.has_normals = with_normals && normals_finite;
-  fillCloud(data, cloud, has_normals);
-  // Keep an organized cloud organized.
-  cloud.width = blob.width;
-  cloud.height = blob.height;
+  data.has_colours = colour != nullptr;
+  width_out = blob.width;
+  height_out = blob.height;
   return true;
 }
 
@@ -435,32 +536,34 @@ fileExtension(const std::string& path)
 
 bool
 loadPointCloud(const std::string& path,
-               pcl::PointCloud<pcl::PointNormal>& cloud,
-               bool& has_normals,
+               pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+               PointFields& fields,
                std::string& error)
 {
   const std::string extension = fileExtension(path);
-  pcl::PointCloud<pcl::PointNormal> loaded;
-  bool loaded_has_normals = false;
+  detail::MeshData data;
+  std::uint32_t width = 0, height = 1;
   std::string problem;
   bool ok = false;
   // Allocation is bounded by the file's size, but a big file may still not fit.
   try {
     if (extension == ".pcd")
-      ok = loadPcd(path, loaded, loaded_has_normals, problem);
+      ok = loadPcd(path, data, width, height, problem);
     else if (extension == ".ply")
-      ok = loadPly(path, loaded, loaded_has_normals, problem);
+      ok = loadPly(path, data, problem);
     else if (extension == ".xyz" || extension == ".txt")
-      ok = loadXyz(path, loaded, loaded_has_normals, problem);
+      ok = loadXyz(path, data, problem);
+    else if (extension == ".obj")
+      ok = loadObj(path, data, problem);
     else
       problem = "unknown point cloud extension '" + extension +
-                "' (use .pcd, .ply, .xyz or .txt)";
+                "' (use .pcd, .ply, .xyz, .txt or .obj)";
   }
   catch (const std::exception& exception) {
     problem = std::string("reading failed: ") + exception.what();
     ok = false;
   }
-  if (ok && loaded.empty()) {
+  if (ok && data.positions.empty()) {
     problem = "the file contains no points";
     ok = false;
   }
@@ -468,8 +571,29 @@ loadPointCloud(const std::string& path,
     error = path + ": " + problem;
     return false;
   }
-  cloud.swap(loaded);
-  has_normals = loaded_has_normals;
+  fillCloud(data, cloud);
+  // Keep an organized cloud organized.
+  if (extension == ".pcd") {
+    cloud.width = width;
+    cloud.height = height;
+  }
+  fields.normals = data.has_normals;
+  fields.colours = data.has_colours;
+  return true;
+}
+
+bool
+loadPointCloud(const std::string& path,
+               pcl::PointCloud<pcl::PointNormal>& cloud,
+               bool& has_normals,
+               std::string& error)
+{
+  pcl::PointCloud<pcl::PointXYZRGBNormal> full;
+  PointFields fields;
+  if (!loadPointCloud(path, full, fields, error))
+    return false;
+  pcl::copyPointCloud(full, cloud);
+  has_normals = fields.normals;
   return true;
 }
 

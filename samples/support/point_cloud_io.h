@@ -9,12 +9,27 @@
 namespace pcl_ufm {
 namespace samples {
 
-/** Reads a point cloud from .pcd, .ply (ascii or binary; float or double x, y, z) or
- * .xyz / .txt (`x y z [nx ny nz]` per line, '#' comments). Normals are read when the
- * file has them (nx, ny, nz or normal_x, ...), else left NaN; has_normals tells.
- * Returns false with a readable \a error (missing file, unknown extension, malformed
- * content, no x/y/z fields). Never allocates a size declared in a header before the
- * data is there to back it. */
+/** Which fields a point file had for every point. */
+struct PointFields {
+  bool normals = false; ///< nx ny nz / normal_x ... (finite)
+  bool colours = false; ///< red green blue, or a PCD's rgb / rgba
+};
+
+/** Reads a point cloud from .pcd (ascii: every value must be a number; binary;
+ * binary_compressed), .ply (ascii or binary; float or double x, y, z), .xyz / .txt
+ * (`x y z [nx ny nz]` per line, '#' comments) or .obj (its `v x y z [r g b]` lines and
+ * `vn` lines, faces ignored). Normals are read when the file has them, else left NaN;
+ * colours when it has them, else white; \a fields tells which. Returns false with a
+ * readable \a error (missing file, unknown extension, malformed content, no x/y/z
+ * fields). Never allocates a size declared in a header before the data is there to
+ * back it. */
+bool
+loadPointCloud(const std::string& path,
+               pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+               PointFields& fields,
+               std::string& error);
+
+/** The same, positions and normals only. */
 bool
 loadPointCloud(const std::string& path,
                pcl::PointCloud<pcl::PointNormal>& cloud,

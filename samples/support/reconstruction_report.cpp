@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "support/reconstruction_report.h"
+
+#include <cstdio>
+
+namespace pcl_ufm {
+namespace samples {
+
+std::vector<Triangle>
+toTriangles(const std::vector<pcl::Vertices>& polygons)
+{
+  std::vector<Triangle> faces;
+  faces.reserve(polygons.size());
+  for (const pcl::Vertices& polygon : polygons)
+    for (std::size_t k = 2; k < polygon.vertices.size(); ++k)
+      faces.push_back({static_cast<std::uint32_t>(polygon.vertices[0]),
+                       static_cast<std::uint32_t>(polygon.vertices[k - 1]),
+                       static_cast<std::uint32_t>(polygon.vertices[k])});
+  return faces;
+}
+
+MeshQuality
+measureMesh(const PointView& vertices,
+            const std::vector<Triangle>& faces,
+            bool with_geometry)
+{
+  if (with_geometry)
+    return computeMeshQuality(vertices, faces);
+  MeshQuality quality;
+  static_cast<MeshTopology&>(quality) = computeMeshTopology(faces, vertices.count);
+  return quality;
+}
+
+void
+printReconstructionReport(const ReconstructionStatistics& s,
+                          const MeshQuality& topology,
+                          bool with_geometry,
+                          std::size_t points,
+                          double seconds_read,
+                          double seconds_write)
+{
+  std::printf("points: %zu\n", points);
+  std::printf("usable points: %zu\n", s.usable_points);
+  std::printf("skipped points: %zu\n", s.skipped_points);
+  std::printf("merged points: %zu\n", s.merged_points);
+  std::printf("delaunay triangles: %zu\n", s.delaunay_triangles);
+  std::printf("triangles: %zu\n", s.triangles);
+  std::printf("matching percentage: %.4f\n", s.matching_percentage);
+  std::printf("matched points: %zu\n", s.matched_points);
+  std::printf("unmatched points: %zu\n", s.unmatched_points);
+  std::printf("iterations: %d\n", s.iterations);
+  std::printf("stop reason: %s\n", toString(s.stop_reason));
+  std::printf("initial fallback points: %zu\n", s.initial_fallback_points);
+  std::printf("umbrella-less points: %zu\n", s.umbrella_less_points);
+  std::printf("closing regions: %zu\n", s.closing_regions);
+  std::printf("closed regions: %zu\n", s.closed_regions);
+  std::printf("unclosed regions: %zu\n", s.unclosed_regions);
+  std::printf("closed points: %zu\n", s.closed_points);
+  std::printf("closing added triangles: %zu\n", s.closing_added_triangles);
+  std::printf("closing removed triangles: %zu\n", s.closing_removed_triangles);
+  std::printf("unclosed points: %zu\n", s.unclosed_points);
+  std::printf("orientation conflicts: %zu\n", s.orientation_conflicts);
+  std::printf("seam removed triangles: %zu\n", s.seam_removed_triangles);
+  std::printf("small component points: %zu\n", s.small_component_points);
+  std::printf("boundary edges: %zu\n", topology.boundary_edges);
+  std::printf("boundary loops: %zu\n", topology.boundary_loops);
+  std::printf("non-manifold edges: %zu\n", topology.non_manifold_edges);
+  std::printf("non-manifold vertices: %zu\n", topology.non_manifold_vertices);
+  std::printf("connected components: %zu\n", topology.connected_components);
+  if (with_geometry) {
+    std::printf("small boundary loops: %zu\n", topology.small_boundary_loops);
+    std::printf("small components: %zu\n", topology.small_components);
+    std::printf("self-intersecting face pairs: %zu\n",
+                topology.self_intersecting_face_pairs);
+    std::printf("creased edges: %zu\n", topology.creased_edges);
+  }
+  std::printf("unused input points: %zu\n", topology.unused_vertices);
+  std::printf("euler characteristic: %ld\n", topology.euler_characteristic);
+  if (topology.genus >= 0)
+    std::printf("genus: %ld\n", topology.genus);
+  else
+    std::printf("genus: undefined (not closed)\n");
+  std::printf("watertight: %s\n", topology.watertight ? "yes" : "no");
+  std::printf("time preparation s: %.4f\n", s.seconds.preparation);
+  std::printf("time delaunay s: %.4f\n", s.seconds.delaunay);
+  std::printf("time extraction s: %.4f\n", s.seconds.extraction);
+  std::printf("time geometric index s: %.4f\n", s.seconds.geometric_index);
+  std::printf("time initial umbrellas s: %.4f\n", s.seconds.initial_umbrellas);
+  std::printf("time iterations s: %.4f\n", s.seconds.iterations);
+  std::printf("time closing s: %.4f\n", s.seconds.closing);
+  std::printf("time output s: %.4f\n", s.seconds.output);
+  std::printf("time total s: %.4f\n", s.seconds.total);
+  std::printf("time read s: %.4f\n", seconds_read);
+  std::printf("time write s: %.4f\n", seconds_write);
+}
+
+} // namespace samples
+} // namespace pcl_ufm

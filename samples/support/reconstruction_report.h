@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The report the reconstructing tools print: what the run did (the library's
+// statistics) and what the mesh is (its quality figures), one `key: value` per line.
+#pragma once
+
+#include <pcl_ufm/mesh_quality.h>
+#include <pcl_ufm/statistics.h>
+
+#include <pcl/Vertices.h>
+
+#include <vector>
+
+namespace pcl_ufm {
+namespace samples {
+
+/** Polygons as index triangles (fan-triangulated). */
+std::vector<Triangle>
+toTriangles(const std::vector<pcl::Vertices>& polygons);
+
+/** The mesh's figures: topology always; with \a with_geometry also self-intersections
+ * and creased edges (the costly part). */
+MeshQuality
+measureMesh(const PointView& vertices,
+            const std::vector<Triangle>& faces,
+            bool with_geometry);
+
+/** Prints the report on stdout; times of reading and writing are the tool's own. */
+void
+printReconstructionReport(const ReconstructionStatistics& statistics,
+                          const MeshQuality& quality,
+                          bool with_geometry,
+                          std::size_t points,
+                          double seconds_read,
+                          double seconds_write);
+
+} // namespace samples
+} // namespace pcl_ufm

@@ -1,0 +1,303 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The samples' file formats: every mesh writer read back by its reader (positions
+// exact, normals and colours where the format has them), every point reader on files
+// written here byte by byte, and the strict ascii PCD check.
+#include "support/mesh_io.h"
+#include "support/point_cloud_io.h"
+
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl_ufm::samples::PointFields;
+
+std::string
+temporaryPath(const std::string& name)
+{
+  const fs::path directory = fs::temp_directory_path() / "pcl_ufm_test_formats";
+  fs::create_directories(directory);
+  return (directory / name).string();
+}
+
+void
+writeFile(const std::string& path, const std::string& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(out.good()) << path;
+}
+
+/** An octahedron with values that 5 significant digits would change. */
+pcl::PointCloud<pcl::PointXYZRGBNormal>
+octahedronVertices()
+{
+  pcl::PointCloud<pcl::PointXYZRGBNormal> cloud;
+  const float d[6][3] = {{1.2345678f, 0, 0},
+                         {-1.0000001f, 0, 0},
+                         {0, 0.33333334f, 0},
+                         {0, -2.7182817f, 0},
+                         {0, 0, 3.1415927f},
+                         {0, 0, -1e-7f}};
+  for (int i = 0; i < 6; ++i) {
+    pcl::PointXYZRGBNormal p;
+    p.x = d[i][0] + 0.1f;
+    p.y = d[i][1] - 0.2f;
+    p.z = d[i][2] + 0.3f;
+    const float length = std::sqrt(d[i][0] * d[i][0] + d[i][1] * d[i][1] + d[i][2] * d[i][2]);
+    p.normal_x = d[i][0] / length;
+    p.normal_y = d[i][1] / length;
+    p.normal_z = d[i][2] / length;
+    p.curvature = 0.0f;
+    p.r = static_cast<std::uint8_t>(40 * i + 3);
+    p.g = static_cast<std::uint8_t>(255 - 40 * i);
+    p.b = static_cast<std::uint8_t>(17 * i);
+    p.a = 255;
+    cloud.push_back(p);
+  }
+  return cloud;
+}
+
+pcl::PolygonMesh
+octahedron()
+{
+  pcl::PolygonMesh mesh;
+  pcl::toPCLPointCloud2(octahedronVertices(), mesh.cloud);
+  const int faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                           {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (const auto& face : faces) {
+    pcl::Vertices polygon;
+    polygon.vertices.assign(face, face + 3);
+    mesh.polygons.push_back(polygon);
+  }
+  return mesh;
+}
+
+bool
+hasField(const pcl::PolygonMesh& mesh, const char* name)
+{
+  for (const auto& field : mesh.cloud.fields)
+    if (field.name == name)
+      return true;
+  return false;
+}
+
+struct FormatCase {
+  const char* file;
+  bool ascii;
+  bool keeps_normals;
+  bool keeps_colours;
+};
+
+class MeshRoundTrip : public ::testing::TestWithParam<FormatCase> {};
+
+TEST_P(MeshRoundTrip, PositionsExactAttributesWhereTheFormatHasThem)
+{
+  const FormatCase& c = GetParam();
+  const pcl::PolygonMesh original = octahedron();
+  const std::string path = temporaryPath(c.file);
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::samples::saveMesh(path, original, error, c.ascii)) << error;
+  pcl::PolygonMesh loaded;
+  ASSERT_TRUE(pcl_ufm::samples::loadMesh(path, loaded, error)) << error;
+  EXPECT_EQ(hasField(loaded, "normal_x"), c.keeps_normals);
+  EXPECT_EQ(hasField(loaded, "rgb"), c.keeps_colours);
+
+  pcl::PointCloud<pcl::PointXYZRGBNormal> expected = octahedronVertices(), got;
+  pcl::fromPCLPointCloud2(loaded.cloud, got);
+  ASSERT_EQ(loaded.polygons.size(), original.polygons.size());
+  // STL stores corners, not shared vertices: compare each face's corner positions.
+  for (std::size_t f = 0; f < original.polygons.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = expected[original.polygons[f].vertices[k]];
+      const auto& b = got[loaded.polygons[f].vertices[k]];
+      EXPECT_EQ(a.x, b.x);
+      EXPECT_EQ(a.y, b.y);
+      EXPECT_EQ(a.z, b.z);
+      if (c.keeps_normals) {
+        EXPECT_EQ(a.normal_x, b.normal_x);
+        EXPECT_EQ(a.normal_y, b.normal_y);
+        EXPECT_EQ(a.normal_z, b.normal_z);
+      }
+      if (c.keeps_colours) {
+        EXPECT_EQ(a.r, b.r);
+        EXPECT_EQ(a.g, b.g);
+        EXPECT_EQ(a.b, b.b);
+      }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryWriter,
+                         MeshRoundTrip,
+                         ::testing::Values(FormatCase{"binary.ply", false, true, true},
+                                           FormatCase{"ascii.ply", true, true, true},
+                                           FormatCase{"mesh.obj", false, true, true},
+                                           FormatCase{"mesh.vtk", false, true, true},
+                                           FormatCase{"mesh.off", false, false, false},
+                                           FormatCase{"mesh.stl", false, false, false}));
+
+TEST(MeshFormats, BinaryPlyIsTheDefaultAndAsciiOnRequest)
+{
+  std::string error;
+  const std::string binary = temporaryPath("default.ply"), ascii = temporaryPath("a.ply");
+  ASSERT_TRUE(pcl_ufm::samples::saveMesh(binary, octahedron(), error)) << error;
+  ASSERT_TRUE(pcl_ufm::samples::saveMesh(ascii, octahedron(), error, true)) << error;
+  std::ifstream b(binary), a(ascii);
+  std::string line;
+  std::getline(b, line);
+  std::getline(b, line);
+  EXPECT_EQ(line, "format binary_little_endian 1.0");
+  std::getline(a, line);
+  std::getline(a, line);
+  EXPECT_EQ(line, "format ascii 1.0");
+}
+
+// --- point clouds -------------------------------------------------------------------
+
+void
+expectPointsRead(const std::string& path,
+                 bool normals,
+                 bool colours,
+                 const pcl::PointCloud<pcl::PointXYZRGBNormal>& expected)
+{
+  pcl::PointCloud<pcl::PointXYZRGBNormal> cloud;
+  PointFields fields;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::samples::loadPointCloud(path, cloud, fields, error)) << error;
+  EXPECT_EQ(fields.normals, normals) << path;
+  EXPECT_EQ(fields.colours, colours) << path;
+  ASSERT_EQ(cloud.size(), expected.size()) << path;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    EXPECT_EQ(cloud[i].x, expected[i].x) << path << " point " << i;
+    EXPECT_EQ(cloud[i].y, expected[i].y) << path << " point " << i;
+    EXPECT_EQ(cloud[i].z, expected[i].z) << path << " point " << i;
+    if (normals) {
+      EXPECT_EQ(cloud[i].normal_z, expected[i].normal_z) << path << " point " << i;
+    }
+    if (colours) {
+      EXPECT_EQ(cloud[i].rgba, expected[i].rgba) << path << " point " << i;
+    }
+  }
+}
+
+void
+appendLittleEndian(std::string& bytes, const void* value, std::size_t size)
+{
+  // The tests run on little-endian machines only (x86-64, arm64).
+  bytes.append(static_cast<const char*>(value), size);
+}
+
+TEST(PointFormats, PlyAsciiAndBinaryFloatAndDouble)
+{
+  const auto expected = octahedronVertices();
+  for (const bool binary : {false, true})
+    for (const bool as_double : {false, true}) {
+      const char* type = as_double ? "double" : "float";
+      std::string bytes = std::string("ply\nformat ") +
+                          (binary ? "binary_little_endian" : "ascii") +
+                          " 1.0\nelement vertex 6\n";
+      for (const char* name : {"x", "y", "z", "nx", "ny", "nz"})
+        bytes += std::string("property ") + type + " " + name + "\n";
+      bytes += "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+      char line[256];
+      for (const auto& p : expected) {
+        const float values[6] = {p.x, p.y, p.z, p.normal_x, p.normal_y, p.normal_z};
+        const std::uint8_t colour[3] = {p.r, p.g, p.b};
+        if (!binary) {
+          std::snprintf(line, sizeof(line), "%.17g %.17g %.17g %.17g %.17g %.17g %u %u %u\n",
+                        values[0], values[1], values[2], values[3], values[4], values[5],
+                        unsigned{p.r}, unsigned{p.g}, unsigned{p.b});
+          bytes += line;
+          continue;
+        }
+        for (const float value : values) {
+          const double wide = value;
+          if (as_double)
+            appendLittleEndian(bytes, &wide, sizeof(wide));
+          else
+            appendLittleEndian(bytes, &value, sizeof(value));
+        }
+        bytes.append(reinterpret_cast<const char*>(colour), 3);
+      }
+      const std::string path = temporaryPath(std::string("points_") +
+                                             (binary ? "binary_" : "ascii_") + type + ".ply");
+      writeFile(path, bytes);
+      expectPointsRead(path, true, true, expected);
+    }
+}
+
+TEST(PointFormats, XyzObjAndPcd)
+{
+  const auto expected = octahedronVertices();
+  char line[256];
+  std::string xyz, obj;
+  for (const auto& p : expected) {
+    std::snprintf(line, sizeof(line), "%.9g %.9g %.9g %.9g %.9g %.9g\n",
+                  p.x, p.y, p.z, p.normal_x, p.normal_y, p.normal_z);
+    xyz += line;
+    std::snprintf(line, sizeof(line), "v %.9g %.9g %.9g %.6g %.6g %.6g\n",
+                  p.x, p.y, p.z, p.r / 255.0, p.g / 255.0, p.b / 255.0);
+    obj += line;
+  }
+  obj += "f 1 3 5\n";
+  writeFile(temporaryPath("points.xyz"), xyz);
+  expectPointsRead(temporaryPath("points.xyz"), true, false, expected);
+  writeFile(temporaryPath("points.obj"), obj);
+  expectPointsRead(temporaryPath("points.obj"), false, true, expected);
+
+  for (const bool binary : {false, true}) {
+    const std::string path = temporaryPath(binary ? "binary.pcd" : "ascii.pcd");
+    ASSERT_EQ(binary ? pcl::io::savePCDFileBinary(path, expected)
+                     : pcl::io::savePCDFileASCII(path, expected),
+              0);
+    expectPointsRead(path, true, true, expected);
+  }
+}
+
+std::string
+asciiPcd(const std::string& data, int points)
+{
+  return "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " +
+         std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " +
+         std::to_string(points) + "\nDATA ascii\n" + data;
+}
+
+TEST(PointFormats, AsciiPcdRefusesWhatIsNotANumber)
+{
+  // PCL's own reader turns every one of these into a 0 (or 1.5) without a word.
+  const std::pair<const char*, const char*> bad[] = {
+      {"word", "0 0 0\n1 0 0\n0 abc 0\n0 0 1\n"},
+      {"suffix", "0 0 0\n1 0 0\n0 1.5abc 0\n0 0 1\n"},
+      {"short_line", "0 0 0\n1 0 0\n0 1\n0 0 1\n"},
+      {"long_line", "0 0 0\n1 0 0 7\n0 1 0\n0 0 1\n"},
+      {"fewer_points", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"}};
+  for (const auto& [name, data] : bad) {
+    const std::string path = temporaryPath(std::string("bad_") + name + ".pcd");
+    writeFile(path, asciiPcd(data, std::string(name) == "fewer_points" ? 5 : 4));
+    pcl::PointCloud<pcl::PointXYZRGBNormal> cloud;
+    PointFields fields;
+    std::string error;
+    EXPECT_FALSE(pcl_ufm::samples::loadPointCloud(path, cloud, fields, error)) << name;
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+  }
+  const std::string good = temporaryPath("good.pcd");
+  writeFile(good, asciiPcd("0 0 0\n1 0 0\n\n0 1 0\nnan nan nan\n", 4));
+  pcl::PointCloud<pcl::PointXYZRGBNormal> cloud;
+  PointFields fields;
+  std::string error;
+  EXPECT_TRUE(pcl_ufm::samples::loadPointCloud(good, cloud, fields, error)) << error;
+  EXPECT_EQ(cloud.size(), 4u);
+  EXPECT_TRUE(std::isnan(cloud[3].x));
+}
+
+} // namespace
