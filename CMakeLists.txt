@@ -32,10 +32,10 @@ endif()
 include(GNUInstallDirs)
 
 # The library itself needs only PCL's common, search and kdtree modules (the surface
-# base class is header-only); the samples need io as well.
+# base class is header-only); the samples need io, and filters for the pipeline.
 set(PCL_UFM_PCL_COMPONENTS common search kdtree)
 if(PCL_UFM_BUILD_SAMPLES OR PCL_UFM_BUILD_TESTS)
-  find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree io)
+  find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree io filters)
 else()
   find_package(PCL 1.10 REQUIRED COMPONENTS ${PCL_UFM_PCL_COMPONENTS})
 endif()

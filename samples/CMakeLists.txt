@@ -9,6 +9,7 @@ add_library(pcl_ufm_sample_support STATIC
   support/progress_line.cpp
   support/reconstruction_options.cpp
   support/reconstruction_report.cpp
+  support/mesh_smoothing.cpp
   support/synthetic_shapes.cpp)
 target_include_directories(pcl_ufm_sample_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pcl_ufm_sample_support PRIVATE ${PCL_UFM_WARNINGS})
@@ -33,6 +34,14 @@ target_compile_options(ufm_mesh_quality PRIVATE ${PCL_UFM_WARNINGS})
 target_link_libraries(ufm_mesh_quality PRIVATE pcl_ufm pcl_ufm_sample_support)
 install(TARGETS ufm_mesh_quality RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(ufm_mesh_quality PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# A PCL pipeline: outlier removal, reconstruction, optional smoothing (issue 6).
+add_executable(ufm_pipeline ufm_pipeline.cpp)
+target_compile_options(ufm_pipeline PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_pipeline PRIVATE pcl_ufm pcl_ufm_sample_support pcl_filters)
+install(TARGETS ufm_pipeline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(ufm_pipeline PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 if(PCL_UFM_BUILD_BENCHMARKS)

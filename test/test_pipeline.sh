@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# ufm_pipeline end to end: a generated cloud with outliers added, then (when
+# ../shared/data is there) a real scan. Exit 77 (skipped) only when the generated part
+# passed and the shared data is absent.
+set -u
+work=$1
+data=$2
+mkdir -p "$work"
+cd "$work" || exit 1
+failures=0
+check() { # description, then a command that must succeed
+  local what=$1; shift
+  if "$@"; then echo "ok: $what"; else echo "FAILED: $what"; failures=$((failures + 1)); fi
+}
+value() { sed -n "s/^$1: //p" "$2"; }
+
+# A noisy bumpy sphere plus 40 points scattered around it (fixed, so that the test
+# does not depend on awk's random generator).
+"$UFM_GENERATE" sphere.xyz -shape bumpy-sphere -points 5000 -noise 0.05 -seed 2 > /dev/null
+check "generator exits 0" test $? -eq 0
+cp sphere.xyz scan.xyz
+for i in $(seq 0 39); do
+  echo "$(( (i * 37) % 11 - 5 )).25 $(( (i * 53) % 13 - 6 )).5 $(( (i * 29) % 9 - 4 )).75 0 0 1"
+done >> scan.xyz
+
+"$UFM_PIPELINE" scan.xyz mesh.ply > report.txt 2> err.txt
+check "pipeline exits 0" test $? -eq 0
+check "report: 5040 input points" test "$(value "input points" report.txt)" = 5040
+removed=$(value "outliers removed" report.txt)
+check "outliers removed > 0 (got '$removed')" test "${removed:-0}" -gt 0
+check "report: points = input - removed" \
+  test "$(value points report.txt)" -eq $((5040 - ${removed:-0}))
+check "report: watertight" grep -qx "watertight: yes" report.txt
+check "report: genus 0" grep -qx "genus: 0" report.txt
+check "report: no self-intersection" grep -qx "self-intersecting face pairs: 0" report.txt
+check "report: smoothing off by default" grep -qx "smoothing passes: 0" report.txt
+check "mesh file written" test -s mesh.ply
+check "the mesh interpolates: max distance 0 from its own points" \
+  test "$("$UFM_MESH_QUALITY" sphere.xyz mesh.ply | sed -n 's/^point-to-mesh distance max: //p')" = 0
+
+"$UFM_PIPELINE" scan.xyz smooth.obj -smooth 5 > smooth.txt 2>&1
+check "smoothing runs" test $? -eq 0
+check "smoothing keeps the triangles" \
+  test "$(value triangles smooth.txt)" = "$(value triangles report.txt)"
+check "smoothing keeps it watertight" grep -qx "watertight: yes" smooth.txt
+check "smoothing moves vertices off the points" \
+  test "$("$UFM_MESH_QUALITY" sphere.xyz smooth.obj | sed -n 's/^point-to-mesh distance max: //p')" != 0
+
+"$UFM_PIPELINE" scan.xyz nosor.ply -sor 0 -quality 0 > nosor.txt 2>&1
+check "-sor 0 keeps every point" grep -qx "outliers removed: 0" nosor.txt
+"$UFM_PIPELINE" scan.xyz out.ply -mean_k 0 > /dev/null 2>&1
+check "bad -mean_k exits 1" test $? -eq 1
+"$UFM_PIPELINE" missing.xyz out.ply > /dev/null 2> err.txt
+check "missing input exits 1" test $? -eq 1
+"$UFM_PIPELINE" -h > help.txt
+check "-h documents -std_dev" grep -q "std_dev" help.txt
+
+if [ "$failures" -ne 0 ]; then echo "$failures failed"; exit 1; fi
+scan=$data/rocker-arm/rocker-arm.obj
+if [ ! -f "$scan" ]; then echo "shared data absent ($data): real scan skipped"; exit 77; fi
+# A real scan through the whole pipeline: an OBJ's vertices, genus 1.
+"$UFM_PIPELINE" "$scan" rocker.ply -quality 0 > rocker.txt 2>&1
+check "rocker arm: exits 0" test $? -eq 0
+check "rocker arm: 10044 input points" grep -qx "input points: 10044" rocker.txt
+check "rocker arm: watertight" grep -qx "watertight: yes" rocker.txt
+"$UFM_PIPELINE" "$scan" rocker_all.ply -sor 0 -quality 0 > rocker_all.txt 2>&1
+check "rocker arm without outlier removal: genus 1" grep -qx "genus: 1" rocker_all.txt
+check "rocker arm without outlier removal: watertight" \
+  grep -qx "watertight: yes" rocker_all.txt
+echo "$failures failed"
+test "$failures" -eq 0
