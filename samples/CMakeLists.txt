@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Support shared by the samples and the tests: point and mesh files, synthetic shapes.
+# zlib compresses the renderer's PNG pictures (zlib1g-dev; PCL's io pulls it in too).
+find_package(ZLIB REQUIRED)
+
 add_library(pcl_ufm_sample_support STATIC
   support/point_cloud_io.cpp
   support/ply_reader.cpp
@@ -10,10 +13,12 @@ add_library(pcl_ufm_sample_support STATIC
   support/reconstruction_options.cpp
   support/reconstruction_report.cpp
   support/mesh_smoothing.cpp
+  support/png_writer.cpp
+  support/software_renderer.cpp
   support/synthetic_shapes.cpp)
 target_include_directories(pcl_ufm_sample_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pcl_ufm_sample_support PRIVATE ${PCL_UFM_WARNINGS})
-target_link_libraries(pcl_ufm_sample_support PUBLIC pcl_ufm pcl_io)
+target_link_libraries(pcl_ufm_sample_support PUBLIC pcl_ufm pcl_io PRIVATE ZLIB::ZLIB)
 
 add_executable(ufm_reconstruct ufm_reconstruct.cpp)
 target_compile_options(ufm_reconstruct PRIVATE ${PCL_UFM_WARNINGS})
@@ -42,6 +47,14 @@ target_compile_options(ufm_pipeline PRIVATE ${PCL_UFM_WARNINGS})
 target_link_libraries(ufm_pipeline PRIVATE pcl_ufm pcl_ufm_sample_support pcl_filters)
 install(TARGETS ufm_pipeline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(ufm_pipeline PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Pictures off screen with a software rasterizer (issue 6).
+add_executable(ufm_render ufm_render.cpp)
+target_compile_options(ufm_render PRIVATE ${PCL_UFM_WARNINGS})
+target_link_libraries(ufm_render PRIVATE pcl_ufm pcl_ufm_sample_support)
+install(TARGETS ufm_render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(ufm_render PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 if(PCL_UFM_BUILD_BENCHMARKS)

@@ -24,7 +24,8 @@ set(PCL_UFM_TESTS
   test_progress_and_limits
   test_shared_data
   test_point_status
-  test_formats)
+  test_formats
+  test_render)
 foreach(name ${PCL_UFM_TESTS})
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${PCL_UFM_WARNINGS})
@@ -33,6 +34,10 @@ foreach(name ${PCL_UFM_TESTS})
     PCL_UFM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# test_render decodes the renderer's PNG with zlib itself.
+find_package(ZLIB REQUIRED)
+target_link_libraries(test_render PRIVATE ZLIB::ZLIB)
 
 # The command-line tools: exit codes, messages and report keys.
 add_test(NAME cli_tools
@@ -70,3 +75,12 @@ add_test(NAME pipeline_tool
     bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.sh ${CMAKE_CURRENT_BINARY_DIR}/pipeline_work
     ${PROJECT_SOURCE_DIR}/../shared/data)
 set_tests_properties(pipeline_tool PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# The renderer: PNG signature, size, and a picture that is not uniform.
+add_test(NAME render_tool
+  COMMAND ${CMAKE_COMMAND} -E env
+    UFM_RENDER=$<TARGET_FILE:ufm_render>
+    UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
+    UFM_RECONSTRUCT=$<TARGET_FILE:ufm_reconstruct>
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/test_render.sh ${CMAKE_CURRENT_BINARY_DIR}/render_work)
+set_tests_properties(render_tool PROPERTIES TIMEOUT 600)
