@@ -216,9 +216,9 @@ expect_file_error "truncated binary PCD" "truncated_binary.pcd" -- \
 expect_file_error "compressed PCD with lying sizes" "compressed_lie.pcd" -- \
   "$R" compressed_lie.pcd out.ply
 { pcd_header 4 ascii; printf '0 0 0\n1 0 0\n0 1 zero\n0 0 1\n'; } > nonnumeric.pcd
-# Known bug (reported, issue 7): PCL's ASCII PCD reader takes 'zero' for a number (the
-# point is read, exit 0). Checked as a known bug until the reader refuses it.
-known_bug=1 expect_file_error "non-numeric ascii PCD" "nonnumeric.pcd" -- \
+# PCL's ASCII PCD reader takes 'zero' for 0 (its atof fallback); ours checks every
+# token before PCL reads the file.
+expect_file_error "non-numeric ascii PCD" "nonnumeric.pcd.*'zero' is not a number" -- \
   "$R" nonnumeric.pcd out.ply
 { pcd_header 4 ascii 'x y z' '4 4 4' 'F F F' '1 1 100000000000'; } > count_huge.pcd
 expect_file_error "PCD with a huge COUNT" "count_huge.pcd" -- "$R" count_huge.pcd out.ply
