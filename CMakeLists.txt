@@ -28,6 +28,10 @@ if(PCL_UFM_BUILD_FUZZERS)
   # Own flags (-fsanitize=fuzzer,address,undefined) and own core build, see there.
   add_subdirectory(test/fuzz)
 endif()
+# AUTO builds the ROS 1 node when roscpp and the message packages are found, so that the
+# library still builds on a machine without ROS; ON makes a missing ROS an error.
+set(PCL_UFM_BUILD_ROS AUTO CACHE STRING "Build the ROS 1 node: AUTO, ON or OFF")
+set_property(CACHE PCL_UFM_BUILD_ROS PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 
@@ -112,6 +116,11 @@ endif()
 if(PCL_UFM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+# After test/: the node's integration test uses the test support library.
+if(NOT PCL_UFM_BUILD_ROS STREQUAL "OFF")
+  add_subdirectory(ros)
 endif()
 
 # --- install and package config -------------------------------------------------------

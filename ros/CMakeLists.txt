@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The ROS 1 node (ROS package pcl_ufm, the same name as the library). Found through the
+# catkin-generated CMake configs of the ROS packages, without catkin itself: a plain CMake
+# build then keeps one build tree, one install layout and one package.xml.
+set(PCL_UFM_ROS_PACKAGES roscpp sensor_msgs pcl_msgs visualization_msgs pcl_conversions)
+set(PCL_UFM_ROS_MISSING "")
+foreach(ros_package ${PCL_UFM_ROS_PACKAGES})
+  find_package(${ros_package} QUIET NO_MODULE)
+  if(NOT ${ros_package}_FOUND)
+    list(APPEND PCL_UFM_ROS_MISSING ${ros_package})
+  endif()
+endforeach()
+if(PCL_UFM_ROS_MISSING)
+  if(PCL_UFM_BUILD_ROS STREQUAL "ON")
+    message(FATAL_ERROR "pcl_ufm: PCL_UFM_BUILD_ROS=ON but these ROS packages were not "
+      "found: ${PCL_UFM_ROS_MISSING}")
+  endif()
+  message(STATUS "pcl_ufm: ROS node not built (not found: ${PCL_UFM_ROS_MISSING})")
+  return()
+endif()
+message(STATUS "pcl_ufm: building the ROS 1 node (roscpp ${roscpp_VERSION})")
+
+# pcl_conversions_LIBRARIES names VTK, OpenNI and most of PCL: the node needs none of
+# them (the conversions it uses are inline), so only the include directories are taken.
+set(PCL_UFM_ROS_INCLUDE_DIRS
+  ${roscpp_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS} ${pcl_msgs_INCLUDE_DIRS}
+  ${visualization_msgs_INCLUDE_DIRS} ${pcl_conversions_INCLUDE_DIRS})
+
+add_executable(ufm_node src/ufm_node.cpp)
+target_compile_options(ufm_node PRIVATE ${PCL_UFM_WARNINGS})
+target_include_directories(ufm_node SYSTEM PRIVATE ${PCL_UFM_ROS_INCLUDE_DIRS})
+target_link_libraries(ufm_node PRIVATE pcl_ufm pcl_common ${roscpp_LIBRARIES})
+
+# Where rosrun and roslaunch look for a package's executables (catkin's
+# CATKIN_PACKAGE_BIN_DESTINATION); package.xml is installed to share/pcl_ufm already.
+install(TARGETS ufm_node RUNTIME DESTINATION lib/pcl_ufm)
+set_target_properties(ufm_node PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_ufm)
+
+# A cloud file as a latched PointCloud2, to try the node without a sensor; it reads
+# files through the samples' readers.
+if(TARGET pcl_ufm_sample_support)
+  add_executable(ufm_publish_cloud src/ufm_publish_cloud.cpp)
+  target_compile_options(ufm_publish_cloud PRIVATE ${PCL_UFM_WARNINGS})
+  target_include_directories(ufm_publish_cloud SYSTEM PRIVATE ${PCL_UFM_ROS_INCLUDE_DIRS})
+  target_link_libraries(ufm_publish_cloud PRIVATE
+    pcl_ufm_sample_support pcl_common ${roscpp_LIBRARIES})
+  install(TARGETS ufm_publish_cloud RUNTIME DESTINATION lib/pcl_ufm)
+  set_target_properties(ufm_publish_cloud PROPERTIES
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+endif()
