@@ -50,3 +50,33 @@ if(TARGET pcl_ufm_sample_support)
   set_target_properties(ufm_publish_cloud PROPERTIES
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 endif()
+
+if(NOT PCL_UFM_BUILD_TESTS)
+  return()
+endif()
+
+# The integration test needs a real master: roscore (Debian package ros-core).
+find_program(PCL_UFM_ROSCORE roscore)
+if(NOT PCL_UFM_ROSCORE)
+  message(WARNING "pcl_ufm: roscore not found: the ROS node's integration test is not "
+    "registered (install ros-core)")
+  return()
+endif()
+
+add_executable(ufm_ros_test_client test/ufm_ros_test_client.cpp)
+target_compile_options(ufm_ros_test_client PRIVATE ${PCL_UFM_WARNINGS})
+target_include_directories(ufm_ros_test_client SYSTEM PRIVATE
+  ${PCL_UFM_ROS_INCLUDE_DIRS})
+target_link_libraries(ufm_ros_test_client PRIVATE
+  pcl_ufm pcl_ufm_sample_support ${roscpp_LIBRARIES})
+
+add_test(NAME ros_node
+  COMMAND ${CMAKE_COMMAND} -E env
+    UFM_NODE=$<TARGET_FILE:ufm_node>
+    UFM_ROS_TEST_CLIENT=$<TARGET_FILE:ufm_ros_test_client>
+    UFM_PUBLISH_CLOUD=$<TARGET_FILE:ufm_publish_cloud>
+    UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
+    ROSCORE=${PCL_UFM_ROSCORE}
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_node.sh)
+# The script bounds every step itself (under 4 minutes in all); this is the backstop.
+set_tests_properties(ros_node PROPERTIES TIMEOUT 300)
