@@ -37,6 +37,11 @@ install(TARGETS ufm_node RUNTIME DESTINATION lib/pcl_ufm)
 set_target_properties(ufm_node PROPERTIES
   INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_ufm)
+# catkin's workspace marker: rosrun and roslaunch look for executables in lib/<package>
+# of the prefixes in CMAKE_PREFIX_PATH that have it (Debian's ROS always looks in /usr).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/catkin_workspace_marker "")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/catkin_workspace_marker
+  DESTINATION . RENAME .catkin)
 
 # A cloud file as a latched PointCloud2, to try the node without a sensor; it reads
 # files through the samples' readers.
@@ -55,11 +60,16 @@ if(NOT PCL_UFM_BUILD_TESTS)
   return()
 endif()
 
-# The integration test needs a real master: roscore (Debian package ros-core).
+# The integration test needs a real master and roslaunch (Debian package ros-core).
 find_program(PCL_UFM_ROSCORE roscore)
-if(NOT PCL_UFM_ROSCORE)
-  message(WARNING "pcl_ufm: roscore not found: the ROS node's integration test is not "
-    "registered (install ros-core)")
+find_program(PCL_UFM_ROSLAUNCH roslaunch)
+if(NOT PCL_UFM_ROSCORE OR NOT PCL_UFM_ROSLAUNCH)
+  if(PCL_UFM_BUILD_ROS STREQUAL "ON")
+    message(FATAL_ERROR "pcl_ufm: PCL_UFM_BUILD_ROS=ON but roscore or roslaunch (Debian "
+      "package ros-core) was not found: the node's integration test needs them")
+  endif()
+  message(WARNING "pcl_ufm: roscore or roslaunch not found: the ROS node's integration "
+    "test is not registered (install ros-core)")
   return()
 endif()
 
@@ -77,6 +87,9 @@ add_test(NAME ros_node
     UFM_PUBLISH_CLOUD=$<TARGET_FILE:ufm_publish_cloud>
     UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
     ROSCORE=${PCL_UFM_ROSCORE}
+    ROSLAUNCH=${PCL_UFM_ROSLAUNCH}
+    UFM_BUILD_DIR=${PROJECT_BINARY_DIR}
+    CMAKE=${CMAKE_COMMAND}
     bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_node.sh)
-# The script bounds every step itself (under 4 minutes in all); this is the backstop.
-set_tests_properties(ros_node PROPERTIES TIMEOUT 300)
+# The script bounds every step itself (under 6 minutes in all); this is the backstop.
+set_tests_properties(ros_node PROPERTIES TIMEOUT 420)

@@ -3,14 +3,15 @@
 # Integration test of ufm_node against a real ROS master on loopback: starts roscore on
 # a free port, the node, then ufm_ros_test_client (which publishes clouds and checks the
 # meshes); checks the node's log lines; stops everything it started, also on failure.
-# Environment: UFM_NODE, UFM_ROS_TEST_CLIENT, UFM_PUBLISH_CLOUD, UFM_GENERATE, ROSCORE
-# (paths of the programs).
+# Environment: UFM_NODE, UFM_ROS_TEST_CLIENT, UFM_PUBLISH_CLOUD, UFM_GENERATE, ROSCORE,
+# ROSLAUNCH, CMAKE (paths of the programs), UFM_BUILD_DIR (installed to try the launch file).
 set -u
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/ufm_ros_test.XXXXXX")
 roscore_pid=""
 node_pid=""
 publisher_pid=""
+launch_pid=""
 bounded_pid=""
 failures=0
 
@@ -47,11 +48,12 @@ bounded() {
 cleanup() {
   # timeout passes the TERM on to the command it runs.
   [ -n "$bounded_pid" ] && kill -TERM "$bounded_pid" 2>/dev/null
+  stop_group "$launch_pid"
   stop_group "$publisher_pid"
   stop_group "$node_pid"
   stop_group "$roscore_pid"
   if [ "$failures" -ne 0 ]; then
-    for log in roscore node node_bad_parameter publisher; do
+    for log in roscore node node_bad_parameter publisher install launch; do
       [ -f "$work/$log.log" ] && { echo "--- $log.log"; tail -n 40 "$work/$log.log"; }
     done
   fi
@@ -116,7 +118,7 @@ setsid "$UFM_NODE" __name:=ufm_node _input_topic:=points _threads:=2 _max_iterat
   _no_such_parameter:=1 > "$work/node.log" 2>&1 < /dev/null &
 node_pid=$!
 
-bounded 120 "$UFM_ROS_TEST_CLIENT" __name:=ufm_test_client
+bounded 110 "$UFM_ROS_TEST_CLIENT" __name:=ufm_test_client
 code=$?
 check "test client passed (exit $code)" test "$code" -eq 0
 check "node still running after the clouds" kill -0 "$node_pid"
@@ -140,23 +142,44 @@ setsid "$UFM_PUBLISH_CLOUD" "$work/sphere.xyz" __name:=ufm_publish_cloud _frame_
   > "$work/publisher.log" 2>&1 < /dev/null &
 publisher_pid=$!
 sphere_meshed=no
-for _ in $(seq 600); do # 60 s
+for _ in $(seq 400); do # 40 s
   if grep -q "mesh of 5996 triangles from 3000 points" "$log"; then sphere_meshed=yes; break; fi
   sleep 0.1
 done
-check "the published sphere file is meshed (5996 triangles) within 60 s" \
+check "the published sphere file is meshed (5996 triangles) within 40 s" \
   test "$sphere_meshed" = yes
 check "publisher logs what it published" grep -q "published 3000 points of .*sphere.xyz on /points in frame 'map'" "$work/publisher.log"
 
-# Cleaning up: every process of the three groups gone.
-stop_group "$publisher_pid"
+# The installed package through roslaunch, as the README does it: the node of the
+# launch file takes the name ufm_node, so the first one goes first. The publisher's
+# cloud is latched: the launched node meshes it too.
 stop_group "$node_pid"
-stop_group "$roscore_pid"
-check "publisher process group stopped" bash -c "! kill -0 -- -$publisher_pid 2>/dev/null"
 check "node process group stopped" bash -c "! kill -0 -- -$node_pid 2>/dev/null"
-check "roscore process group stopped" bash -c "! kill -0 -- -$roscore_pid 2>/dev/null"
-publisher_pid=""
 node_pid=""
+bounded 60 "$CMAKE" --install "$UFM_BUILD_DIR" --prefix "$work/prefix" > "$work/install.log" 2>&1
+check "cmake --install of the package" test $? -eq 0
+check "installed ufm_node in lib/pcl_ufm" test -x "$work/prefix/lib/pcl_ufm/ufm_node"
+CMAKE_PREFIX_PATH="$work/prefix" ROS_PACKAGE_PATH="$work/prefix/share:/usr/share" \
+  setsid "$ROSLAUNCH" pcl_ufm ufm.launch threads:=1 close_holes:=true \
+  > "$work/launch.log" 2>&1 < /dev/null &
+launch_pid=$!
+launched=no
+for _ in $(seq 400); do # 40 s
+  if grep -q "mesh of 5996 triangles from 3000 points" "$work/launch.log"; then launched=yes; break; fi
+  sleep 0.1
+done
+check "roslaunch pcl_ufm ufm.launch meshes the sphere within 40 s" test "$launched" = yes
+check "the launch file passes its arguments" grep -q "close_holes 1, threads 1" "$work/launch.log"
+
+# Cleaning up: every process of the four groups gone.
+stop_group "$launch_pid"
+stop_group "$publisher_pid"
+stop_group "$roscore_pid"
+check "roslaunch process group stopped" bash -c "! kill -0 -- -$launch_pid 2>/dev/null"
+check "publisher process group stopped" bash -c "! kill -0 -- -$publisher_pid 2>/dev/null"
+check "roscore process group stopped" bash -c "! kill -0 -- -$roscore_pid 2>/dev/null"
+launch_pid=""
+publisher_pid=""
 roscore_pid=""
 
 echo "ros node test: $failures failed"

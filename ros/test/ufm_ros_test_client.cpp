@@ -241,8 +241,8 @@ main(int argc, char** argv)
                mesh_subscriber.getNumPublishers() > 0 &&
                marker_subscriber.getNumPublishers() > 0;
       },
-      30.0);
-  check(connected, "node connected to points, mesh and mesh_marker within 30 s");
+      20.0);
+  check(connected, "node connected to points, mesh and mesh_marker within 20 s");
   if (!connected)
     return 1;
 
@@ -255,8 +255,8 @@ main(int argc, char** argv)
   torus_message.header.stamp = ros::Time::now();
   cloud_publisher.publish(torus_message);
   const bool got_torus = waitFor(
-      [&] { return !received.meshes.empty() && !received.markers.empty(); }, 60.0);
-  check(got_torus, "mesh and marker of the torus within 60 s");
+      [&] { return !received.meshes.empty() && !received.markers.empty(); }, 40.0);
+  check(got_torus, "mesh and marker of the torus within 40 s");
   if (!got_torus)
     return 1;
   check(received.meshes.size() == 1 && received.markers.size() == 1,
@@ -286,8 +286,8 @@ main(int argc, char** argv)
   cloud_publisher.publish(double_message);
   const bool got_double = waitFor(
       [&] { return received.meshes.size() >= 2 && received.markers.size() >= 2; },
-      60.0);
-  check(got_double, "a second mesh and marker within 60 s");
+      40.0);
+  check(got_double, "a second mesh and marker within 40 s");
   if (!got_double)
     return 1;
   // Anything the failed clouds produced by mistake would have come in by now.
