@@ -7,13 +7,15 @@ set(PCL_UFM_ROS_MISSING "")
 foreach(ros_package ${PCL_UFM_ROS_PACKAGES})
   find_package(${ros_package} QUIET NO_MODULE)
   if(NOT ${ros_package}_FOUND)
-    list(APPEND PCL_UFM_ROS_MISSING ${ros_package})
+    # The later configs find_package the earlier ones REQUIRED: stop at the first gap.
+    set(PCL_UFM_ROS_MISSING ${ros_package})
+    break()
   endif()
 endforeach()
 if(PCL_UFM_ROS_MISSING)
   if(PCL_UFM_BUILD_ROS STREQUAL "ON")
-    message(FATAL_ERROR "pcl_ufm: PCL_UFM_BUILD_ROS=ON but these ROS packages were not "
-      "found: ${PCL_UFM_ROS_MISSING}")
+    message(FATAL_ERROR "pcl_ufm: PCL_UFM_BUILD_ROS=ON but the ROS package "
+      "${PCL_UFM_ROS_MISSING} was not found")
   endif()
   message(STATUS "pcl_ufm: ROS node not built (not found: ${PCL_UFM_ROS_MISSING})")
   return()
