@@ -12,6 +12,8 @@
   <arg name="geometric_index" default="true"/>
   <arg name="close_holes" default="true"/>
   <arg name="threads" default="0" doc="0: one per core"/>
+  <arg name="memory_limit_mb" default="0" doc="0: what the machine has available"/>
+  <arg name="progress_period" default="2" doc="seconds between progress lines, 0: none"/>
   <arg name="publish_marker" default="true" doc="also publish mesh_marker for RViz"/>
 
   <node pkg="pcl_ufm" type="ufm_node" name="ufm_node" output="screen">
@@ -24,6 +26,8 @@
     <param name="geometric_index" type="bool" value="$(arg geometric_index)"/>
     <param name="close_holes" type="bool" value="$(arg close_holes)"/>
     <param name="threads" type="int" value="$(arg threads)"/>
+    <param name="memory_limit_mb" type="double" value="$(arg memory_limit_mb)"/>
+    <param name="progress_period" type="double" value="$(arg progress_period)"/>
     <param name="publish_marker" type="bool" value="$(arg publish_marker)"/>
   </node>
 </launch>

@@ -3,6 +3,7 @@
 // out as pcl_msgs/PolygonMesh and as a visualization_msgs/Marker TRIANGLE_LIST for
 // RViz. Every option of pcl_ufm::Parameters is a private parameter (README.md, section
 // ROS).
+#include <pcl_ufm/progress.h>
 #include <pcl_ufm/umbrella_facet_matching.h>
 
 #include <pcl/Vertices.h>
@@ -33,6 +34,8 @@ struct NodeOptions {
   pcl_ufm::Parameters parameters;
   std::string input_topic = "points";
   bool publish_marker = true;
+  /** Seconds between progress lines; a cloud faster than this logs none. <= 0: none. */
+  double progress_period = 2.0;
   std::vector<double> marker_color = {0.65, 0.7, 0.8, 1.0}; ///< r, g, b, a in [0, 1]
 };
 
@@ -45,6 +48,8 @@ const std::set<std::string> known_parameters = {"paper",
                                                 "geometric_index",
                                                 "close_holes",
                                                 "threads",
+                                                "memory_limit_mb",
+                                                "progress_period",
                                                 "input_topic",
                                                 "publish_marker",
                                                 "marker_color"};
@@ -89,6 +94,7 @@ readOptions(const ros::NodeHandle& private_node, NodeOptions& options)
   std::string schedule =
       parameters.schedule == pcl_ufm::Schedule::jacobi ? "jacobi" : "coloured";
   int threads = static_cast<int>(parameters.number_of_threads);
+  double memory_limit_mb = 0.0;
   if (!readParameter(
           private_node, "max_iterations", "an int", parameters.maximum_iterations) ||
       !readParameter(
@@ -102,6 +108,9 @@ readOptions(const ros::NodeHandle& private_node, NodeOptions& options)
           private_node, "geometric_index", "a bool", parameters.geometric_index) ||
       !readParameter(private_node, "close_holes", "a bool", parameters.close_holes) ||
       !readParameter(private_node, "threads", "an int", threads) ||
+      !readParameter(private_node, "memory_limit_mb", "a number", memory_limit_mb) ||
+      !readParameter(
+          private_node, "progress_period", "a number", options.progress_period) ||
       !readParameter(private_node, "input_topic", "a string", options.input_topic) ||
       !readParameter(
           private_node, "publish_marker", "a bool", options.publish_marker) ||
@@ -137,6 +146,11 @@ readOptions(const ros::NodeHandle& private_node, NodeOptions& options)
     return false;
   }
   parameters.number_of_threads = static_cast<unsigned int>(threads);
+  if (!(memory_limit_mb >= 0.0)) {
+    ROS_FATAL("parameter ~memory_limit_mb must be >= 0 (0: what the machine has)");
+    return false;
+  }
+  parameters.memory_limit_bytes = static_cast<std::size_t>(memory_limit_mb * 1048576.0);
   if (options.input_topic.empty()) {
     ROS_FATAL("parameter ~input_topic must not be empty");
     return false;
@@ -243,6 +257,9 @@ public:
   UfmNode(ros::NodeHandle& node, const NodeOptions& options) : options_(options)
   {
     reconstruction_.setParameters(options_.parameters);
+    reconstruction_.setProgressCallback([this](pcl_ufm::Stage stage, double fraction) {
+      return onProgress(stage, fraction);
+    });
     // Latched: RViz or a consumer started after the cloud still gets the last mesh.
     mesh_publisher_ = node.advertise<pcl_msgs::PolygonMesh>("mesh", 1, true);
     if (options_.publish_marker)
@@ -269,10 +286,20 @@ private:
     }
 
     std::vector<pcl::Vertices> polygons;
+    last_progress_line_ = ros::WallTime::now();
     reconstruction_.setInputCloud(points);
     reconstruction_.reconstruct(polygons);
     const pcl_ufm::ReconstructionStatistics& statistics =
         reconstruction_.getStatistics();
+    if (statistics.failure == pcl_ufm::Failure::cancelled) {
+      // Only a shutdown cancels, and rosconsole is shut down by then: plain stderr.
+      std::fprintf(stderr,
+                   "%s: reconstruction of the cloud of %zu points cancelled: "
+                   "shutting down\n",
+                   ros::this_node::getName().c_str(),
+                   point_count);
+      return;
+    }
     // An empty cloud stops in PCL's initCompute before the statistics are filled in.
     if (statistics.failed() || polygons.empty()) {
       ROS_ERROR("no mesh for the cloud of %zu points in frame '%s': %s%s%s",
@@ -297,6 +324,22 @@ private:
     // The non-const overload moves the index vectors instead of copying them.
     pcl_conversions::fromPCL(polygons, mesh.polygons);
     mesh_publisher_.publish(mesh);
+  }
+
+  /** A progress line at most every progress_period seconds, the first one only once a
+   * cloud has taken that long, so that small clouds stay quiet. Cancels when the node
+   * is shut down (Ctrl-C), so that it need not finish a long cloud. */
+  bool
+  onProgress(pcl_ufm::Stage stage, double fraction)
+  {
+    if (options_.progress_period > 0.0) {
+      const ros::WallTime now = ros::WallTime::now();
+      if ((now - last_progress_line_).toSec() >= options_.progress_period) {
+        ROS_INFO("progress: %s %.0f%%", pcl_ufm::toString(stage), 100.0 * fraction);
+        last_progress_line_ = now;
+      }
+    }
+    return ros::ok();
   }
 
   visualization_msgs::Marker
@@ -363,6 +406,7 @@ private:
 
   NodeOptions options_;
   pcl::UmbrellaFacetMatching<pcl::PointXYZ> reconstruction_;
+  ros::WallTime last_progress_line_;
   ros::Publisher mesh_publisher_;
   ros::Publisher marker_publisher_;
   ros::Subscriber cloud_subscriber_;
@@ -385,7 +429,7 @@ main(int argc, char** argv)
   const pcl_ufm::Parameters& parameters = options.parameters;
   ROS_INFO("reconstructing clouds from %s: max_iterations %d, initial_candidates %s, "
            "schedule %s, yield_to_neighbours %d, geometric_index %d, close_holes %d, "
-           "threads %u",
+           "threads %u, memory_limit_mb %.0f, progress_period %.3g s",
            node.resolveName(options.input_topic).c_str(),
            parameters.maximum_iterations,
            parameters.initial_candidates == pcl_ufm::InitialCandidates::all_delaunay
@@ -395,7 +439,9 @@ main(int argc, char** argv)
            parameters.yield_to_neighbours,
            parameters.geometric_index,
            parameters.close_holes,
-           parameters.number_of_threads);
+           parameters.number_of_threads,
+           static_cast<double>(parameters.memory_limit_bytes) / 1048576.0,
+           options.progress_period);
   UfmNode ufm_node(node, options);
   ros::spin();
   return 0;

@@ -11,6 +11,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/ufm_ros_test.XXXXXX")
 roscore_pid=""
 node_pid=""
 publisher_pid=""
+big_publisher_pid=""
 launch_pid=""
 bounded_pid=""
 failures=0
@@ -49,11 +50,12 @@ cleanup() {
   # timeout passes the TERM on to the command it runs.
   [ -n "$bounded_pid" ] && kill -TERM "$bounded_pid" 2>/dev/null
   stop_group "$launch_pid"
+  stop_group "$big_publisher_pid"
   stop_group "$publisher_pid"
   stop_group "$node_pid"
   stop_group "$roscore_pid"
   if [ "$failures" -ne 0 ]; then
-    for log in roscore node node_bad_parameter publisher install launch; do
+    for log in roscore node node_bad_parameter publisher install launch node_cancel; do
       [ -f "$work/$log.log" ] && { echo "--- $log.log"; tail -n 40 "$work/$log.log"; }
     done
   fi
@@ -171,14 +173,50 @@ done
 check "roslaunch pcl_ufm ufm.launch meshes the sphere within 40 s" test "$launched" = yes
 check "the launch file passes its arguments" grep -q "close_holes 1, threads 1" "$work/launch.log"
 
-# Cleaning up: every process of the four groups gone.
+# Cancelling: Ctrl-C during a long reconstruction stops the node within seconds, after
+# progress lines, with no mesh. (Another name: the first node's private parameters are
+# still on the parameter server.) 200,000 points take seconds; the first progress line
+# comes 0.2 s into the reconstruction, the interrupt right after it.
 stop_group "$launch_pid"
+check "roslaunch process group stopped" bash -c "! kill -0 -- -$launch_pid 2>/dev/null"
+launch_pid=""
+"$UFM_GENERATE" "$work/big.xyz" -shape sphere -points 200000 -seed 7 > /dev/null
+setsid "$UFM_NODE" __name:=ufm_node_cancel _input_topic:=big_points _progress_period:=0.2 \
+  > "$work/node_cancel.log" 2>&1 < /dev/null &
+node_pid=$!
+setsid "$UFM_PUBLISH_CLOUD" "$work/big.xyz" __name:=ufm_publish_big points:=big_points \
+  > /dev/null 2>&1 < /dev/null &
+big_publisher_pid=$!
+in_progress=no
+for _ in $(seq 600); do # 60 s
+  if grep -q "progress: " "$work/node_cancel.log"; then in_progress=yes; break; fi
+  sleep 0.1
+done
+check "progress lines during the 200,000 points within 60 s" test "$in_progress" = yes
+kill -INT "$node_pid"
+node_exited=no
+for _ in $(seq 100); do # 10 s
+  if ! kill -0 "$node_pid" 2>/dev/null; then node_exited=yes; break; fi
+  sleep 0.1
+done
+check "the node exits within 10 s of Ctrl-C" test "$node_exited" = yes
+wait "$node_pid" 2>/dev/null
+code=$?
+[ "$node_exited" = yes ] && check "the interrupted node exits 0 (got $code)" test "$code" -eq 0
+check "the node logs the cancellation" grep -q "^/ufm_node_cancel: reconstruction of the cloud of 200000 points cancelled" "$work/node_cancel.log"
+check "no mesh for the cancelled cloud" bash -c "! grep -q 'mesh of' '$work/node_cancel.log'"
+
+# Cleaning up: every process of the groups gone.
+stop_group "$node_pid"
+stop_group "$big_publisher_pid"
 stop_group "$publisher_pid"
 stop_group "$roscore_pid"
-check "roslaunch process group stopped" bash -c "! kill -0 -- -$launch_pid 2>/dev/null"
+check "node process group stopped" bash -c "! kill -0 -- -$node_pid 2>/dev/null"
+check "big publisher process group stopped" bash -c "! kill -0 -- -$big_publisher_pid 2>/dev/null"
 check "publisher process group stopped" bash -c "! kill -0 -- -$publisher_pid 2>/dev/null"
 check "roscore process group stopped" bash -c "! kill -0 -- -$roscore_pid 2>/dev/null"
-launch_pid=""
+node_pid=""
+big_publisher_pid=""
 publisher_pid=""
 roscore_pid=""
 
