@@ -69,7 +69,8 @@ buildTriangleTable(DelaunayFaces& faces,
   table.corners.resize(3 * triangle_count);
   table.gabriel.resize(triangle_count);
   table.size.resize(triangle_count);
-  for (std::size_t t = 0; t < triangle_count; ++t) {
+#pragma omp parallel for schedule(static, 8192) num_threads(threads)
+  for (std::int64_t t = 0; t < static_cast<std::int64_t>(triangle_count); ++t) {
     const std::uint32_t source = order[t];
     for (int k = 0; k < 3; ++k)
       table.corners[3 * t + k] = faces.corners[3 * source + k];
@@ -79,7 +80,8 @@ buildTriangleTable(DelaunayFaces& faces,
   order.clear();
   order.shrink_to_fit();
 
-  for (std::size_t t = 0; t < triangle_count; ++t) {
+#pragma omp parallel for schedule(static, 8192) num_threads(threads)
+  for (std::int64_t t = 0; t < static_cast<std::int64_t>(triangle_count); ++t) {
     const std::uint32_t* c = &table.corners[3 * t];
     table.size[t] = circumcircleDiameter(&xyz[3 * c[0]], &xyz[3 * c[1]], &xyz[3 * c[2]]);
   }
