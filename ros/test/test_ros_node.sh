@@ -161,8 +161,20 @@ node_pid=""
 bounded 60 "$CMAKE" --install "$UFM_BUILD_DIR" --prefix "$work/prefix" > "$work/install.log" 2>&1
 check "cmake --install of the package" test $? -eq 0
 check "installed ufm_node in lib/pcl_ufm" test -x "$work/prefix/lib/pcl_ufm/ufm_node"
+# roslaunch runs nodes on the machine "localhost", which a bare root without /etc/hosts
+# (a debootstrap, a minimal container) cannot resolve: the installed launch file is
+# included from one that names the loopback address as its machine.
+cat > "$work/loopback.launch" <<'LAUNCH'
+<launch>
+  <machine name="loopback" address="127.0.0.1" default="true"/>
+  <include file="$(find pcl_ufm)/launch/ufm.launch">
+    <arg name="threads" value="1"/>
+    <arg name="close_holes" value="true"/>
+  </include>
+</launch>
+LAUNCH
 CMAKE_PREFIX_PATH="$work/prefix" ROS_PACKAGE_PATH="$work/prefix/share:/usr/share" \
-  setsid "$ROSLAUNCH" pcl_ufm ufm.launch threads:=1 close_holes:=true \
+  setsid "$ROSLAUNCH" "$work/loopback.launch" \
   > "$work/launch.log" 2>&1 < /dev/null &
 launch_pid=$!
 launched=no
@@ -170,7 +182,8 @@ for _ in $(seq 400); do # 40 s
   if grep -q "mesh of 5996 triangles from 3000 points" "$work/launch.log"; then launched=yes; break; fi
   sleep 0.1
 done
-check "roslaunch pcl_ufm ufm.launch meshes the sphere within 40 s" test "$launched" = yes
+check "roslaunch of the installed ufm.launch meshes the sphere within 40 s" \
+  test "$launched" = yes
 check "the launch file passes its arguments" grep -q "close_holes 1, threads 1" "$work/launch.log"
 
 # Cancelling: Ctrl-C during a long reconstruction stops the node within seconds, after
