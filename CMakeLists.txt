@@ -21,7 +21,11 @@ option(PCL_UFM_SANITIZE "Build with ASan+UBSan" OFF)
 option(PCL_UFM_BUILD_FUZZERS "Build the libFuzzer targets (test/fuzz; needs clang)" OFF)
 if(PCL_UFM_SANITIZE)
   # Every target: the library, the samples and the tests (issue 7).
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Eigen switches to its own aligned malloc under ASan (__SANITIZE_ADDRESS__), while
+  # the PCL libraries of the system use plain malloc: a cloud that PCL allocates and we
+  # free (a filter's output) would be freed by the wrong routine. Keep glibc's choice.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
 endif()
 if(PCL_UFM_BUILD_FUZZERS)
