@@ -85,6 +85,44 @@ class ConcurrentNormals {
   bool started_;
 };
 
+double
+longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, std::size_t t)
+{
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double* p = &xyz[3 * std::size_t(table.corners[3 * t + k])];
+    const double* q = &xyz[3 * std::size_t(table.corners[3 * t + (k + 1) % 3])];
+    const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    longest = std::max(longest, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  }
+  return longest;
+}
+
+/** Triangles the closing added whose longest edge is over kBridgingEdgeFactor times the
+ * median longest edge of the matched triangles: a lid over the opening of a
+ * single-view scan, say. The mesh is then closed where the cloud is not. */
+std::size_t
+countBridgingTriangles(const TriangleTable& table,
+                       const std::vector<double>& xyz,
+                       const std::vector<std::uint8_t>& matched,
+                       const std::vector<std::uint8_t>& closed)
+{
+  constexpr double kBridgingEdgeFactor = 4.0;
+  std::vector<double> lengths;
+  for (std::size_t t = 0; t < matched.size(); ++t)
+    if (matched[t])
+      lengths.push_back(longestEdgeSquared(table, xyz, t));
+  if (lengths.empty())
+    return 0;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  const double limit = kBridgingEdgeFactor * kBridgingEdgeFactor * lengths[lengths.size() / 2];
+  std::size_t bridging = 0;
+  for (std::size_t t = 0; t < closed.size(); ++t)
+    if (closed[t] && !matched[t] && longestEdgeSquared(table, xyz, t) > limit)
+      ++bridging;
+  return bridging;
+}
+
 void
 fail(ReconstructionStatistics& statistics, Failure failure, std::string message)
 {
@@ -229,10 +267,13 @@ runPipeline(const PointView& points,
   if (parameters.close_holes) {
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
+    const std::vector<std::uint8_t> matched_mesh = in_mesh;
     const ClosingReport closing = closeHoles(
         table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
     if (progress.cancelled())
       return cancelled();
+    statistics.closing_bridging_triangles =
+        countBridgingTriangles(table, usable.xyz, matched_mesh, in_mesh);
     statistics.closing_regions = closing.regions;
     statistics.closed_regions = closing.closed_regions;
     statistics.unclosed_regions = closing.unclosed_regions;

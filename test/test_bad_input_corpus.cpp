@@ -344,13 +344,16 @@ expectMesh(const Outcome& outcome)
   EXPECT_FALSE(outcome.triangles.empty());
 }
 
-/** The input is not a closed surface: the statistics or the mesh must say so. */
+/** The input is not a closed surface: the statistics or the mesh must say so, by points
+ * left open or by the closing reporting that it bridged gaps. */
 void
 expectNotClaimedClosed(const Outcome& outcome)
 {
-  EXPECT_TRUE(outcome.statistics.unclosed_points > 0 || !outcome.topology.watertight)
-      << "an open input reported as a closed mesh through every point";
-  EXPECT_GT(outcome.statistics.unclosed_points, 0u);
+  EXPECT_TRUE(outcome.statistics.unclosed_points > 0 ||
+              outcome.statistics.closing_bridging_triangles > 0)
+      << "an open input reported as a closed mesh through every point (unclosed "
+      << outcome.statistics.unclosed_points << ", watertight "
+      << outcome.topology.watertight << ")";
 }
 
 std::vector<float>
@@ -787,6 +790,43 @@ TEST(BadInputCorpus, OpenSingleViewScanWithoutClosing)
   pcl_ufm::Parameters parameters;
   parameters.close_holes = false;
   const Outcome outcome = runCase(xyz, parameters);
+  expectMesh(outcome);
+  expectNotClaimedClosed(outcome);
+}
+
+/** A generated single-view scan, for machines without the shared data: the part of a
+ * bumpy sphere that faces a camera on the +z axis (normal z above 0.3), with range noise
+ * along the viewing direction, so an open sheet with a rim. */
+std::vector<float>
+generatedSingleViewScan()
+{
+  const std::vector<float> all = t::sampleCoordinates(Shape::bumpy_sphere, 6000, 0.0, 21);
+  std::mt19937 random(22);
+  std::normal_distribution<float> range_noise(0.0f, 0.002f);
+  std::vector<float> xyz;
+  for (std::size_t i = 0; i + 2 < all.size(); i += 3) {
+    const float x = all[i], y = all[i + 1], z = all[i + 2];
+    const float length = std::sqrt(x * x + y * y + z * z);
+    if (z / length > 0.3f)
+      xyz.insert(xyz.end(), {x, y, z + range_noise(random)});
+  }
+  return xyz;
+}
+
+TEST(BadInputCorpus, GeneratedSingleViewScan)
+{
+  const std::vector<float> xyz = generatedSingleViewScan();
+  ASSERT_GT(xyz.size() / 3, 1000u);
+  const Outcome outcome = runCase(xyz);
+  expectMesh(outcome);
+  expectNotClaimedClosed(outcome);
+}
+
+TEST(BadInputCorpus, GeneratedSingleViewScanWithoutClosing)
+{
+  pcl_ufm::Parameters parameters;
+  parameters.close_holes = false;
+  const Outcome outcome = runCase(generatedSingleViewScan(), parameters);
   expectMesh(outcome);
   expectNotClaimedClosed(outcome);
 }

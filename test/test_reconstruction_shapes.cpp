@@ -59,6 +59,9 @@ TEST_P(ClosedShape, WatertightManifoldDelaunayOrientedWithTheRightGenus)
   EXPECT_EQ(statistics.orientation_conflicts, 0u);
   EXPECT_EQ(statistics.usable_points, c.points);
   EXPECT_EQ(statistics.unclosed_points, 0u);
+  // A closed surface sampled densely: the closing never needs to bridge a gap.
+  EXPECT_EQ(statistics.closing_bridging_triangles, 0u);
+  EXPECT_EQ(statistics.small_component_points, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -89,6 +89,11 @@ struct ReconstructionStatistics {
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing
+  /** Triangles the closing added with a longest edge over 4 times the median longest
+   * edge of the matched triangles: the closing bridged a gap in the cloud (a lid over
+   * the opening of a single-view scan, for instance), so the mesh is closed where the
+   * sampled surface may not be. */
+  std::size_t closing_bridging_triangles = 0;
   /** Usable points whose output triangles are not one closed disc (a hole's rim, a
    * pinch, or no triangle): 0 means the mesh is closed and manifold at every point. */
   std::size_t unclosed_points = 0;

@@ -95,6 +95,12 @@ UmbrellaFacetMatching<PointInT>::performReconstruction(
              getClassName().c_str(),
              statistics_.unclosed_points,
              statistics_.small_component_points);
+  if (statistics_.closing_bridging_triangles > 0)
+    PCL_WARN("[pcl::%s::performReconstruction] The closing bridged gaps in the cloud "
+             "(%zu triangles with edges over 4 times the typical one): the input may not "
+             "be a closed surface.\n",
+             getClassName().c_str(),
+             statistics_.closing_bridging_triangles);
   polygons.resize(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     polygons[i].vertices.resize(3);
