@@ -71,14 +71,17 @@ set_tests_properties(cli_malformed_files PROPERTIES TIMEOUT 600)
 target_link_libraries(test_gabriel_test PRIVATE CGAL::CGAL)
 
 # The pipeline sample end to end; skipped (77) on the real scan without ../shared/data.
-add_test(NAME pipeline_tool
-  COMMAND ${CMAKE_COMMAND} -E env
-    UFM_PIPELINE=$<TARGET_FILE:ufm_pipeline>
-    UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
-    UFM_MESH_QUALITY=$<TARGET_FILE:ufm_mesh_quality>
-    bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.sh ${CMAKE_CURRENT_BINARY_DIR}/pipeline_work
-    ${PROJECT_SOURCE_DIR}/../shared/data)
-set_tests_properties(pipeline_tool PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+foreach(part generated scan)
+  add_test(NAME pipeline_tool_${part}
+    COMMAND ${CMAKE_COMMAND} -E env
+      UFM_PIPELINE=$<TARGET_FILE:ufm_pipeline>
+      UFM_GENERATE=$<TARGET_FILE:ufm_generate_cloud>
+      UFM_MESH_QUALITY=$<TARGET_FILE:ufm_mesh_quality>
+      bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.sh
+        ${CMAKE_CURRENT_BINARY_DIR}/pipeline_work_${part}
+        ${PROJECT_SOURCE_DIR}/../shared/data ${part})
+  set_tests_properties(pipeline_tool_${part} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endforeach()
 
 # The renderer: PNG signature, size, and a picture that is not uniform.
 add_test(NAME render_tool

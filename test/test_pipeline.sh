@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# ufm_pipeline end to end: a generated cloud with outliers added, then (when
-# ../shared/data is there) a real scan. Exit 77 (skipped) only when the generated part
-# passed and the shared data is absent.
+# ufm_pipeline end to end. test_pipeline.sh WORK DATA PART: PART "generated" runs a
+# generated cloud with outliers added (always there); "scan" a real scan of DATA, exit
+# 77 (skipped) when the shared data is absent. Two ctest entries, so that a machine
+# without the shared data still runs and reports the generated part.
 set -u
 work=$1
 data=$2
+part=$3
 mkdir -p "$work"
 cd "$work" || exit 1
 failures=0
@@ -14,6 +16,8 @@ check() { # description, then a command that must succeed
   if "$@"; then echo "ok: $what"; else echo "FAILED: $what"; failures=$((failures + 1)); fi
 }
 value() { sed -n "s/^$1: //p" "$2"; }
+
+if [ "$part" = generated ]; then
 
 # A noisy bumpy sphere plus 40 points scattered around it (fixed, so that the test
 # does not depend on awk's random generator).
@@ -56,7 +60,11 @@ check "missing input exits 1" test $? -eq 1
 "$UFM_PIPELINE" -h > help.txt
 check "-h documents -std_dev" grep -q "std_dev" help.txt
 
-if [ "$failures" -ne 0 ]; then echo "$failures failed"; exit 1; fi
+echo "$failures failed"
+test "$failures" -eq 0
+exit
+fi
+
 scan=$data/rocker-arm/rocker-arm.obj
 if [ ! -f "$scan" ]; then echo "shared data absent ($data): real scan skipped"; exit 77; fi
 # A real scan through the whole pipeline: an OBJ's vertices, genus 1.
