@@ -78,4 +78,19 @@ availableMemoryBytes()
   return std::min(system, cgroup);
 }
 
+std::string
+memoryShortfall(std::size_t points, std::size_t limit_bytes)
+{
+  const std::size_t needed = estimatedPeakBytes(points);
+  const bool given = limit_bytes > 0;
+  const std::size_t limit = given ? limit_bytes : availableMemoryBytes();
+  if (limit == 0 || needed <= limit)
+    return std::string();
+  return std::to_string(points) + " usable points need about " +
+         std::to_string(needed >> 20) + " MiB, " +
+         (given ? "the memory limit is " : "only ") + std::to_string(limit >> 20) +
+         " MiB " + (given ? "" : "are available ") +
+         "(subsample the cloud, or free memory)";
+}
+
 } // namespace pcl_ufm

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace pcl_ufm {
 
@@ -15,5 +16,11 @@ estimatedPeakBytes(std::size_t points);
  * memory limit of its cgroup (v2 or v1) where there is one. 0 when unknown. */
 std::size_t
 availableMemoryBytes();
+
+/** Empty when a reconstruction of \a points usable points fits in \a limit_bytes (0:
+ * what availableMemoryBytes() says; no check when that is unknown), else the message
+ * that says why not, with the estimate and the limit in MiB. */
+std::string
+memoryShortfall(std::size_t points, std::size_t limit_bytes);
 
 } // namespace pcl_ufm

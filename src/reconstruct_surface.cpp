@@ -37,16 +37,19 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-/** computePointNormals on a thread of its own, started at construction when asked;
- * joined by get() or, on an early return, by the destructor. */
+/** The point normals, on a thread of its own when \a concurrent (started at
+ * construction, so that they are computed while the caller builds the Delaunay
+ * triangulation), else on the caller's thread by get(). The destructor joins the thread
+ * on an early return. */
 class ConcurrentNormals {
  public:
-  ConcurrentNormals(const std::vector<double>& xyz, bool start) : started_(start)
+  ConcurrentNormals(const std::vector<double>& xyz, unsigned int threads, bool concurrent)
+  : xyz_(xyz), threads_(threads)
   {
-    if (start)
-      worker_ = std::thread([this, &xyz]() {
+    if (concurrent)
+      worker_ = std::thread([this]() {
         try {
-          normals_ = computePointNormals(xyz, 1);
+          normals_ = computePointNormals(xyz_, 1);
         } catch (...) {
           error_ = std::current_exception();
         }
@@ -61,28 +64,24 @@ class ConcurrentNormals {
   ConcurrentNormals&
   operator=(const ConcurrentNormals&) = delete;
 
-  bool
-  started() const
-  {
-    return started_;
-  }
-
   /** The normals (rethrows what the thread threw, such as std::bad_alloc). */
   std::vector<float>
   get()
   {
-    if (worker_.joinable())
-      worker_.join();
+    if (!worker_.joinable())
+      return computePointNormals(xyz_, threads_);
+    worker_.join();
     if (error_)
       std::rethrow_exception(error_);
     return std::move(normals_);
   }
 
  private:
+  const std::vector<double>& xyz_;
+  unsigned int threads_;
   std::thread worker_;
   std::vector<float> normals_;
   std::exception_ptr error_;
-  bool started_;
 };
 
 double
@@ -98,27 +97,31 @@ longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, s
   return longest;
 }
 
-/** Triangles the closing added whose longest edge is over kBridgingEdgeFactor times the
- * median longest edge of the matched triangles: a lid over the opening of a
- * single-view scan, say. The mesh is then closed where the cloud is not. */
+/** Triangles the closing added (in the mesh, not fully matched) whose longest edge is
+ * over kBridgingEdgeFactor times the median longest edge of the fully matched
+ * triangles: a lid over the opening of a single-view scan, say. The mesh is then closed
+ * where the cloud is not. */
 std::size_t
 countBridgingTriangles(const TriangleTable& table,
                        const std::vector<double>& xyz,
-                       const std::vector<std::uint8_t>& matched,
-                       const std::vector<std::uint8_t>& closed)
+                       const MatchingIndices& indices,
+                       const std::vector<std::uint8_t>& in_mesh)
 {
   constexpr double kBridgingEdgeFactor = 4.0;
+  const auto matched = [&indices](std::size_t t) {
+    return indices.absolute(static_cast<std::uint32_t>(t)) == 3;
+  };
   std::vector<double> lengths;
-  for (std::size_t t = 0; t < matched.size(); ++t)
-    if (matched[t])
+  for (std::size_t t = 0; t < in_mesh.size(); ++t)
+    if (matched(t))
       lengths.push_back(longestEdgeSquared(table, xyz, t));
   if (lengths.empty())
     return 0;
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   const double limit = kBridgingEdgeFactor * kBridgingEdgeFactor * lengths[lengths.size() / 2];
   std::size_t bridging = 0;
-  for (std::size_t t = 0; t < closed.size(); ++t)
-    if (closed[t] && !matched[t] && longestEdgeSquared(table, xyz, t) > limit)
+  for (std::size_t t = 0; t < in_mesh.size(); ++t)
+    if (in_mesh[t] && !matched(t) && longestEdgeSquared(table, xyz, t) > limit)
       ++bridging;
   return bridging;
 }
@@ -175,26 +178,16 @@ runPipeline(const PointView& points,
   if (usable.size() > 0xfffffff0u)
     return fail(statistics, Failure::out_of_memory, "more than 2^32 points");
   // Fail with a message here rather than meet the OOM killer in the Delaunay step.
-  const std::size_t needed = estimatedPeakBytes(usable.size());
-  const std::size_t limit = parameters.memory_limit_bytes > 0
-                                ? parameters.memory_limit_bytes
-                                : availableMemoryBytes();
-  if (limit > 0 && needed > limit)
-    return fail(statistics,
-                Failure::out_of_memory,
-                std::to_string(usable.size()) + " usable points need about " +
-                    std::to_string(needed >> 20) + " MiB, " +
-                    (parameters.memory_limit_bytes > 0 ? "the memory limit is "
-                                                       : "only ") +
-                    std::to_string(limit >> 20) + " MiB " +
-                    (parameters.memory_limit_bytes > 0 ? "" : "are available ") +
-                    "(subsample the cloud, or free memory)");
+  const std::string shortfall =
+      memoryShortfall(usable.size(), parameters.memory_limit_bytes);
+  if (!shortfall.empty())
+    return fail(statistics, Failure::out_of_memory, shortfall);
 
   if (!progress.report(Stage::delaunay, 0.0))
     return cancelled();
   // The point normals need only the points: with a second thread they are computed
   // while the (sequential) Delaunay insertion runs, off the critical path.
-  ConcurrentNormals normals(usable.xyz, parameters.geometric_index && threads >= 2);
+  ConcurrentNormals normals(usable.xyz, threads, parameters.geometric_index && threads >= 2);
   DelaunayFaces faces;
   if (!computeDelaunayFaces(
           usable.xyz, faces, error, threads, progress.stage(Stage::delaunay)))
@@ -223,11 +216,7 @@ runPipeline(const PointView& points,
   if (parameters.geometric_index) {
     if (!progress.report(Stage::geometric_index, 0.0))
       return cancelled();
-    geometric = computeGeometricIndex(
-        table,
-        usable.xyz,
-        normals.started() ? normals.get() : computePointNormals(usable.xyz, threads),
-        threads);
+    geometric = computeGeometricIndex(table, usable.xyz, normals.get(), threads);
     statistics.seconds.geometric_index = stage.lap();
   }
 
@@ -267,13 +256,12 @@ runPipeline(const PointView& points,
   if (parameters.close_holes) {
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
-    const std::vector<std::uint8_t> matched_mesh = in_mesh;
     const ClosingReport closing = closeHoles(
         table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
     if (progress.cancelled())
       return cancelled();
     statistics.closing_bridging_triangles =
-        countBridgingTriangles(table, usable.xyz, matched_mesh, in_mesh);
+        countBridgingTriangles(table, usable.xyz, matching.indices(), in_mesh);
     statistics.closing_regions = closing.regions;
     statistics.closed_regions = closing.closed_regions;
     statistics.unclosed_regions = closing.unclosed_regions;
@@ -281,11 +269,6 @@ runPipeline(const PointView& points,
     statistics.closing_added_triangles = closing.added_triangles;
     statistics.closing_removed_triangles = closing.removed_triangles;
     statistics.closed_points = closing.closed_points;
-    statistics.unclosed_points = closing.unclosed_points;
-  }
-  else {
-    for (std::uint32_t v = 0; v < table.vertex_count; ++v)
-      statistics.unclosed_points += isClosedDisc(table, in_mesh, v) ? 0 : 1;
   }
   statistics.seconds.closing = stage.lap();
 
@@ -301,34 +284,23 @@ runPipeline(const PointView& points,
     }
   const OrientationReport orientation =
       orientTrianglesCuttingSeams(triangles, usable.xyz);
-  if (!orientation.removed.empty()) {
-    // Cutting a seam opens the closed points at its triangles' corners.
-    std::vector<std::uint32_t> corners;
-    for (const std::size_t position : orientation.removed)
-      for (int k = 0; k < 3; ++k)
-        corners.push_back(table.corners[3 * mesh_triangles[position] + k]);
-    std::sort(corners.begin(), corners.end());
-    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-    std::vector<std::uint8_t> was_closed(corners.size());
-    for (std::size_t i = 0; i < corners.size(); ++i)
-      was_closed[i] = isClosedDisc(table, in_mesh, corners[i]) ? 1 : 0;
-    for (const std::size_t position : orientation.removed)
-      in_mesh[mesh_triangles[position]] = 0;
-    for (std::size_t i = 0; i < corners.size(); ++i)
-      if (was_closed[i] && !isClosedDisc(table, in_mesh, corners[i]))
-        ++statistics.unclosed_points;
-    statistics.seam_removed_triangles = orientation.removed.size();
-  }
+  for (const std::size_t position : orientation.removed)
+    in_mesh[mesh_triangles[position]] = 0;
+  statistics.seam_removed_triangles = orientation.removed.size();
   // Closed pieces beside the surface (far outliers closed among themselves, say): a
   // watertight mesh with them is still not one surface through the cloud.
   statistics.small_component_points = smallComponentPoints(table, in_mesh).size();
-  // Judged on the final mesh, so that seam cuts and the closing's removals count.
+  // Judged on the final mesh, so that seam cuts and the closing's removals count: the
+  // open points are the unclosed ones.
   statistics.point_status.assign(points.count, PointStatus::not_used);
-  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v) {
+    const bool closed = isClosedDisc(table, in_mesh, v);
+    statistics.unclosed_points += closed ? 0 : 1;
     statistics.point_status[usable.source_index[v]] =
-        !isClosedDisc(table, in_mesh, v) ? PointStatus::open
-        : matching.matched()[v]          ? PointStatus::matched
-                                         : PointStatus::closed;
+        !closed ? PointStatus::open
+        : matching.matched()[v] ? PointStatus::matched
+                                : PointStatus::closed;
+  }
   for (Triangle& triangle : triangles)
     for (std::uint32_t& corner : triangle)
       corner = usable.source_index[corner];

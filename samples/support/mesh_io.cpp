@@ -715,19 +715,6 @@ findFloatField(const pcl::PCLPointCloud2& blob, const char* name)
   return nullptr;
 }
 
-/** The packed colour field (rgb or rgba: 4 bytes, blue in the lowest). */
-const pcl::PCLPointField*
-findColourField(const pcl::PCLPointCloud2& blob)
-{
-  for (const pcl::PCLPointField& field : blob.fields)
-    if ((field.name == "rgb" || field.name == "rgba") && field.count == 1 &&
-        (field.datatype == pcl::PCLPointField::FLOAT32 ||
-         field.datatype == pcl::PCLPointField::UINT32) &&
-        field.offset + 4u <= blob.point_step)
-      return &field;
-  return nullptr;
-}
-
 float
 floatAt(const std::uint8_t* point, const pcl::PCLPointField& field)
 {

@@ -172,18 +172,6 @@ checkField(const pcl::PCLPointField& field,
   return true;
 }
 
-/** The packed colour field of a PCD (rgb or rgba, 4 bytes). */
-const pcl::PCLPointField*
-findColourField(const pcl::PCLPointCloud2& blob)
-{
-  for (const pcl::PCLPointField& field : blob.fields)
-    if ((field.name == "rgb" || field.name == "rgba") && field.count == 1 &&
-        (field.datatype == pcl::PCLPointField::FLOAT32 ||
-         field.datatype == pcl::PCLPointField::UINT32) &&
-        static_cast<std::size_t>(field.offset) + 4 <= blob.point_step)
-      return &field;
-  return nullptr;
-}
 
 double
 readField(const std::uint8_t* point, const pcl::PCLPointField& field)
@@ -523,6 +511,19 @@ loadPcd(const std::string& path,
 }
 
 } // namespace
+
+const pcl::PCLPointField*
+findColourField(const pcl::PCLPointCloud2& blob)
+{
+  for (const pcl::PCLPointField& field : blob.fields)
+    if ((field.name == "rgb" || field.name == "rgba") && field.count == 1 &&
+        (field.datatype == pcl::PCLPointField::FLOAT32 ||
+         field.datatype == pcl::PCLPointField::UINT32) &&
+        static_cast<std::size_t>(field.offset) + 4 <= blob.point_step)
+      return &field;
+  return nullptr;
+}
+
 
 std::string
 fileExtension(const std::string& path)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -14,6 +15,11 @@ struct PointFields {
   bool normals = false; ///< nx ny nz / normal_x ... (finite)
   bool colours = false; ///< red green blue, or a PCD's rgb / rgba
 };
+
+/** The packed colour field of a cloud blob (rgb or rgba: 4 bytes, float or uint32, blue
+ * in the lowest byte), or nullptr. */
+const pcl::PCLPointField*
+findColourField(const pcl::PCLPointCloud2& blob);
 
 /** Reads a point cloud from .pcd (ascii: every value must be a number; binary;
  * binary_compressed), .ply (ascii or binary; float or double x, y, z), .xyz / .txt
