@@ -68,6 +68,8 @@ add_library(pcl_ufm_core OBJECT
   src/umbrella_matching.cpp
   src/orientation.cpp
   src/hole_closing.cpp
+  src/patch_topology.cpp
+  src/volumetric_closing.cpp
   src/memory_guard.cpp
   src/progress.cpp
   src/reconstruct_surface.cpp

@@ -77,7 +77,7 @@ computeDelaunayFaces(const std::vector<double>& xyz,
     // triangulation is freed before the Gabriel tests, which need only these arrays.
     const std::size_t facet_count = triangulation.number_of_finite_facets();
     faces.corners.reserve(3 * facet_count);
-    std::vector<std::uint32_t> opposite;
+    std::vector<std::uint32_t>& opposite = faces.opposite;
     opposite.reserve(2 * facet_count);
     const auto vertexIndex = [&triangulation](Delaunay::Vertex_handle vertex) {
       return triangulation.is_infinite(vertex) ? kNoOppositeVertex : vertex->info();

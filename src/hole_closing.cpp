@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hole_closing.h"
 
+#include "patch_topology.h"
+
 #include <algorithm>
 
 #ifdef PCL_UFM_HAVE_CADICAL
@@ -224,8 +226,17 @@ class RegionSolver {
       for (std::uint32_t i = 0; i < free_.size(); ++i)
         if (decision_[i] != excluded)
           decision_[i] = solver.val(variable(i)) > 0 ? chosen : undecided;
-      if (!cutMultipleFans(solver))
+      if (cutMultipleFans(solver))
+        continue;
+      shape_cuts_.clear();
+      if (closesLikeAHole(&shape_cuts_))
         return true;
+      // Pieces closed through a handle, or bubbles: never those choices together again.
+      for (const std::vector<std::uint32_t>& cut : shape_cuts_) {
+        for (const std::uint32_t i : cut)
+          solver.add(-variable(i));
+        solver.add(0);
+      }
     }
     return false;
   }
@@ -689,7 +700,54 @@ class RegionSolver {
         });
         return branch(seeds.data(), seeds.data() + seeds.size());
       }
-    return everyPointIsADisc();
+    return everyPointIsADisc() && closesLikeAHole();
+  }
+
+  /** Whether the chosen triangles close the region as a hole is closed: each piece of
+   * the surface that the triangles at the region's points make (fixed and chosen) must
+   * have genus 0 unless it is a whole closed surface, and no piece may be a closed
+   * bubble of chosen triangles only, apart from the fixed surface (unless the region
+   * has no fixed triangle: a small object of its own). A hole is filled by a disc; a
+   * tube across it, or a separate bubble, would add what the cloud does not show. When
+   * \a cuts is given, each offending piece gets its chosen triangles listed there, as
+   * one set not to choose together again. */
+  bool
+  closesLikeAHole(std::vector<std::vector<std::uint32_t>>* cuts = nullptr)
+  {
+    patch_.clear();
+    patch_free_.clear();
+    for (const std::uint32_t t : fixed_) {
+      patch_.push_back({table_.corners[3 * t], table_.corners[3 * t + 1],
+                        table_.corners[3 * t + 2]});
+      patch_free_.push_back(kNone);
+    }
+    for (std::uint32_t i = 0; i < free_.size(); ++i)
+      if (decision_[i] == chosen) {
+        const std::uint32_t t = free_[i];
+        patch_.push_back({table_.corners[3 * t], table_.corners[3 * t + 1],
+                          table_.corners[3 * t + 2]});
+        patch_free_.push_back(i);
+      }
+    const PatchTopology topology = patchTopology(patch_);
+    std::vector<std::uint8_t> has_fixed(topology.components, 0);
+    for (std::size_t q = 0; q < fixed_.size(); ++q)
+      has_fixed[topology.component[q]] = 1;
+    bool none = true;
+    for (std::size_t c = 0; c < topology.components; ++c) {
+      const bool closed = topology.component_loops[c] == 0;
+      const bool handle = !closed && topology.component_genus[c] > 0;
+      const bool bubble = closed && !has_fixed[c] && !fixed_.empty();
+      if (!handle && !bubble)
+        continue;
+      none = false;
+      if (!cuts)
+        return false;
+      cuts->emplace_back();
+      for (std::size_t q = 0; q < patch_.size(); ++q)
+        if (topology.component[q] == c && patch_free_[q] != kNone)
+          cuts->back().push_back(patch_free_[q]);
+    }
+    return none;
   }
 
   /** Tries each undecided candidate in [begin, end) in turn, excluding it once its
@@ -753,6 +811,9 @@ class RegionSolver {
   std::vector<std::uint32_t> open_position_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link_;
   std::vector<std::uint32_t> ends_;
+  std::vector<std::array<std::uint32_t, 3>> patch_;
+  std::vector<std::uint32_t> patch_free_; ///< per patch triangle: free index or kNone
+  std::vector<std::vector<std::uint32_t>> shape_cuts_;
   std::size_t nodes_ = 0;
   bool aborted_ = false;
   std::size_t sat_rounds_used_ = 0; ///< over all regions: bounds the whole closing

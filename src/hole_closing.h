@@ -33,7 +33,7 @@ struct ClosingLimits {
   /** With CaDiCaL: free triangles above which a region is not tried at all; regions
    * past region_triangles or search_nodes go to the SAT solver. */
   std::size_t sat_region_triangles = 20000;
-  std::size_t sat_rounds = 20;           ///< solve, cut two-fan points, solve again
+  std::size_t sat_rounds = 100;          ///< solve, cut two-fan points, solve again
   std::size_t sat_total_rounds = 300;    ///< over the whole closing
   std::size_t sat_conflicts = 50000;     ///< solver conflicts per round
   /** Solver conflicts over the whole closing, so that its time is linear in the cloud

@@ -144,6 +144,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
         report.removed.push_back(u); // the later one, should the caller cut the seam
       }
     }
+  report.component = std::move(component);
   std::sort(report.removed.begin(), report.removed.end());
   report.removed.erase(std::unique(report.removed.begin(), report.removed.end()),
                        report.removed.end());

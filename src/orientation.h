@@ -14,6 +14,9 @@ struct OrientationReport {
   /** With cutting: positions (in the input order) of the triangles removed to make the
    * surface orientable, ascending. */
   std::vector<std::size_t> removed;
+  /** Per triangle (after any cut, in the order of the triangles returned): its
+   * component, numbered in order of each component's lowest triangle. */
+  std::vector<std::uint32_t> component;
 };
 
 /** Orients \a triangles (corners into \a xyz, 3 doubles per point) consistently across

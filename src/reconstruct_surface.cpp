@@ -11,6 +11,7 @@
 #include "triangle_table.h"
 #include "umbrella_matching.h"
 #include "usable_points.h"
+#include "volumetric_closing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -256,18 +257,27 @@ runPipeline(const PointView& points,
   if (parameters.close_holes) {
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
+    const VolumetricReport volume =
+        closeLargeRegionsByVolume(table, usable.xyz, matching.indices(), in_mesh);
     const ClosingReport closing = closeHoles(
         table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
     if (progress.cancelled())
       return cancelled();
+    // Where a region of the volume's boundary found no manifold fix, the boundary may
+    // still cross itself at an edge: never output that.
+    const std::size_t crossing_removed =
+        removeNonManifoldEdges(table, matching.indices(), in_mesh);
     statistics.closing_bridging_triangles =
         countBridgingTriangles(table, usable.xyz, matching.indices(), in_mesh);
     statistics.closing_regions = closing.regions;
     statistics.closed_regions = closing.closed_regions;
     statistics.unclosed_regions = closing.unclosed_regions;
     statistics.largest_closing_region = closing.largest_region;
-    statistics.closing_added_triangles = closing.added_triangles;
-    statistics.closing_removed_triangles = closing.removed_triangles;
+    statistics.volumetric_regions = volume.regions;
+    statistics.volumetric_points = volume.points;
+    statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles;
+    statistics.closing_removed_triangles =
+        volume.removed_triangles + closing.removed_triangles + crossing_removed;
     statistics.closed_points = closing.closed_points;
   }
   statistics.seconds.closing = stage.lap();

@@ -69,12 +69,19 @@ buildTriangleTable(DelaunayFaces& faces,
   table.corners.resize(3 * triangle_count);
   table.gabriel.resize(triangle_count);
   table.size.resize(triangle_count);
+  const bool with_opposite = faces.opposite.size() == 2 * triangle_count;
+  if (with_opposite)
+    table.opposite.resize(2 * triangle_count);
 #pragma omp parallel for schedule(static, 8192) num_threads(threads)
   for (std::int64_t t = 0; t < static_cast<std::int64_t>(triangle_count); ++t) {
     const std::uint32_t source = order[t];
     for (int k = 0; k < 3; ++k)
       table.corners[3 * t + k] = faces.corners[3 * source + k];
     table.gabriel[t] = faces.gabriel[source];
+    if (with_opposite) {
+      table.opposite[2 * t] = faces.opposite[2 * source];
+      table.opposite[2 * t + 1] = faces.opposite[2 * source + 1];
+    }
   }
   faces = DelaunayFaces();
   order.clear();

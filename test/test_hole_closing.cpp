@@ -5,6 +5,7 @@
 #include "test_support.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
+#include "volumetric_closing.h"
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,69 @@ TEST(HoleClosing, TinyConvexCloudsAreClosed)
     EXPECT_EQ(triangles.size(), expected_faces[c]) << "cloud " << c;
     EXPECT_GT(t::signedVolume(clouds[c], triangles), 0.0) << "cloud " << c;
   }
+}
+
+TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
+{
+  MatchedMesh mesh(33);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  // A cap of the ellipsoid: the 300 points nearest to point 0 lose their fans.
+  const double* centre = &mesh.xyz[0];
+  std::vector<std::pair<double, std::uint32_t>> by_distance;
+  for (std::uint32_t v = 0; v < 2000; ++v) {
+    const double* p = &mesh.xyz[3 * v];
+    const double d[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+    by_distance.emplace_back(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], v);
+  }
+  std::sort(by_distance.begin(), by_distance.end());
+  for (std::size_t i = 0; i < 300; ++i)
+    mesh.removeTrianglesAt(by_distance[i].second);
+  ASSERT_FALSE(mesh.topology().watertight);
+
+  const auto volume = pcl_ufm::closeLargeRegionsByVolume(
+      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh);
+  EXPECT_EQ(volume.regions, 1u);
+  EXPECT_GE(volume.points, 300u);
+  EXPECT_GT(volume.cells, 0u);
+  EXPECT_GT(volume.added_triangles, 0u);
+  // The boundary of a volume: every edge in an even number of triangles.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::size_t f = 0; f < mesh.in_mesh.size(); ++f)
+    if (mesh.in_mesh[f])
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = mesh.table.corners[3 * f + k];
+        const std::uint32_t b = mesh.table.corners[3 * f + (k + 1) % 3];
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+      ++j;
+    EXPECT_EQ((j - i) % 2, 0u) << edges[i].first << " " << edges[i].second;
+    i = j;
+  }
+  const auto closing = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh);
+  EXPECT_EQ(closing.unclosed_points, 0u);
+  EXPECT_EQ(pcl_ufm::removeNonManifoldEdges(mesh.table, mesh.matching->indices(), mesh.in_mesh),
+            0u);
+  const auto topology = mesh.topology();
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(topology.genus, 0);
+  EXPECT_EQ(topology.unused_vertices, 0u);
+  EXPECT_EQ(topology.faces, 2u * 2000u - 4u);
+}
+
+TEST(VolumetricClosing, SmallHolesAreLeftToTheExactClosing)
+{
+  MatchedMesh mesh(34);
+  for (const std::uint32_t v : {10u, 700u, 1400u})
+    mesh.removeTrianglesAt(v);
+  const auto before = mesh.in_mesh;
+  const auto volume = pcl_ufm::closeLargeRegionsByVolume(
+      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh);
+  EXPECT_EQ(volume.regions, 0u);
+  EXPECT_EQ(mesh.in_mesh, before);
 }
 
 } // namespace

@@ -75,7 +75,15 @@ INSTANTIATE_TEST_SUITE_P(
                       ShapeCase{Shape::double_torus, 8000, 0.0, 1},
                       ShapeCase{Shape::double_torus, 8000, 0.02, 2},
                       ShapeCase{Shape::bumpy_sphere, 6000, 0.02, 1},
-                      ShapeCase{Shape::pebble_with_hole, 10000, 0.02, 1}),
+                      ShapeCase{Shape::pebble_with_hole, 10000, 0.02, 1},
+                      // Noise up to a fifth of the spacing: the iteration leaves large
+                      // open regions, closed through the volume.
+                      ShapeCase{Shape::sphere, 8000, 0.10, 4},
+                      ShapeCase{Shape::torus, 8000, 0.10, 4},
+                      ShapeCase{Shape::double_torus, 8000, 0.10, 4},
+                      ShapeCase{Shape::bumpy_sphere, 8000, 0.10, 4},
+                      ShapeCase{Shape::sphere, 8000, 0.20, 5},
+                      ShapeCase{Shape::torus, 8000, 0.20, 5}),
     caseName);
 
 TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)

@@ -86,6 +86,11 @@ struct ReconstructionStatistics {
   std::size_t closed_regions = 0;    ///< of them, closed
   std::size_t unclosed_regions = 0;  ///< of them, left open (no solution within limits)
   std::size_t largest_closing_region = 0; ///< points in the largest region tried
+  /** Large clusters of open points (200 or more) first closed as the boundary of a
+   * volume: Delaunay tetrahedra labelled inside or outside by a minimum cut that keeps
+   * the matched triangles; the regions above then make that boundary manifold. */
+  std::size_t volumetric_regions = 0;
+  std::size_t volumetric_points = 0; ///< open points in them
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing

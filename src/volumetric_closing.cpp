@@ -1,0 +1,469 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "volumetric_closing.h"
+
+#include "gabriel_test.h"
+#include "hole_closing.h"
+#include "orientation.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+/** A matched triangle's wish for its two tetrahedra, against the squared-size face
+ * costs (about 1 for a typical face). */
+constexpr double kMatchedSideWeight = 1000.0;
+/** Largest cost of one face, so that flat faces (infinite size) stay finite. */
+constexpr double kLargestFaceCost = 1.0e4;
+/** Components with fewer triangles than 1 / kReliableComponentRatio of the largest one
+ * do not tell inside from outside (their outward side is a guess). */
+constexpr std::size_t kReliableComponentRatio = 100;
+
+using GraphTraits =
+    boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+using Graph = boost::adjacency_list<
+    boost::vecS,
+    boost::vecS,
+    boost::directedS,
+    boost::no_property,
+    boost::property<
+        boost::edge_capacity_t,
+        double,
+        boost::property<boost::edge_residual_capacity_t,
+                        double,
+                        boost::property<boost::edge_reverse_t,
+                                        GraphTraits::edge_descriptor>>>>;
+
+/** Min-cut graph with paired reverse edges. */
+class CutGraph {
+ public:
+  explicit CutGraph(std::size_t nodes)
+  : graph_(nodes + 2)
+  , capacity_(boost::get(boost::edge_capacity, graph_))
+  , reverse_(boost::get(boost::edge_reverse, graph_))
+  , source_(nodes)
+  , sink_(nodes + 1)
+  {}
+
+  /** Capacity \a forward from a to b and \a backward from b to a. */
+  void
+  link(std::size_t a, std::size_t b, double forward, double backward)
+  {
+    const auto ab = boost::add_edge(a, b, graph_).first;
+    const auto ba = boost::add_edge(b, a, graph_).first;
+    capacity_[ab] = forward;
+    capacity_[ba] = backward;
+    reverse_[ab] = ba;
+    reverse_[ba] = ab;
+  }
+  void
+  toSource(std::size_t a, double weight)
+  {
+    link(source_, a, weight, 0.0);
+  }
+  void
+  toSink(std::size_t a, double weight)
+  {
+    link(a, sink_, weight, 0.0);
+  }
+
+  /** Per node: 1 on the source (outside) side of a minimum cut. */
+  std::vector<std::uint8_t>
+  cut()
+  {
+    std::vector<boost::default_color_type> colour(boost::num_vertices(graph_));
+    boost::boykov_kolmogorov_max_flow(
+        graph_,
+        capacity_,
+        boost::get(boost::edge_residual_capacity, graph_),
+        reverse_,
+        boost::make_iterator_property_map(colour.begin(),
+                                          boost::get(boost::vertex_index, graph_)),
+        boost::get(boost::vertex_index, graph_),
+        source_,
+        sink_);
+    std::vector<std::uint8_t> outside(colour.size() - 2);
+    for (std::size_t i = 0; i < outside.size(); ++i)
+      outside[i] = colour[i] == boost::black_color ? 1 : 0;
+    return outside;
+  }
+
+ private:
+  Graph graph_;
+  boost::property_map<Graph, boost::edge_capacity_t>::type capacity_;
+  boost::property_map<Graph, boost::edge_reverse_t>::type reverse_;
+  std::size_t source_, sink_;
+};
+
+/** The triangle with ascending corners a < b < c, or kNone: triangles are numbered in
+ * lexicographic order, so a's list is sorted by corners. */
+std::uint32_t
+findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  const std::uint32_t* begin = &table.vertex_triangles[table.vertex_offsets[a]];
+  const std::uint32_t* end = &table.vertex_triangles[table.vertex_offsets[a + 1]];
+  const std::array<std::uint32_t, 3> key{a, b, c};
+  const auto corners = [&table](std::uint32_t t) {
+    return std::array<std::uint32_t, 3>{
+        table.corners[3 * t], table.corners[3 * t + 1], table.corners[3 * t + 2]};
+  };
+  const std::uint32_t* found = std::lower_bound(
+      begin, end, key, [&](std::uint32_t t, const std::array<std::uint32_t, 3>& k) {
+        return corners(t) < k;
+      });
+  return found != end && corners(*found) == key ? *found : kNone;
+}
+
+/** A tetrahedron's name: 2g + s for its face g of its three lowest corners and the side
+ * s of g it lies on (the side whose opposite vertex is its highest corner). Side s of
+ * triangle t is the tetrahedron of t and opposite[2t + s]; kNone for the infinite one. */
+std::uint32_t
+cellName(const TriangleTable& table, std::uint32_t t, int s)
+{
+  const std::uint32_t d = table.opposite[2 * t + s];
+  if (d == kNoOppositeVertex)
+    return kNone;
+  const std::uint32_t* c = &table.corners[3 * t];
+  if (d > c[2])
+    return 2 * t + static_cast<std::uint32_t>(s);
+  std::uint32_t q[3] = {c[0], c[1], d};
+  std::sort(q, q + 3);
+  const std::uint32_t g = findTriangle(table, q[0], q[1], q[2]);
+  if (g == kNone)
+    return kNone; // cannot happen in a triangulation
+  return table.opposite[2 * g] == c[2] ? 2 * g : 2 * g + 1;
+}
+
+double
+orientation(const double* p, const double* q, const double* r, const double* d)
+{
+  const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  const double v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+  const double w[3] = {d[0] - p[0], d[1] - p[1], d[2] - p[2]};
+  return w[0] * (u[1] * v[2] - u[2] * v[1]) + w[1] * (u[2] * v[0] - u[0] * v[2]) +
+         w[2] * (u[0] * v[1] - u[1] * v[0]);
+}
+
+/** The cut surface misses points whose tetrahedra all have one label (a noise point
+ * off the surface, say). For each such point of the large regions, in point order, one
+ * of its tetrahedra takes the other label: the one with the most faces on tetrahedra of
+ * that label (the lowest node number among equals), so that the surface makes a dent
+ * through the point. Points with no such tetrahedron (deep in one side) stay off. */
+void
+dentToEveryPoint(const TriangleTable& table,
+                 const std::vector<std::uint8_t>& large,
+                 const std::vector<std::uint32_t>& band_triangles,
+                 const std::vector<std::uint32_t>& side_nodes,
+                 std::vector<std::uint8_t>& outside)
+{
+  const std::size_t nodes = outside.size();
+  // Face neighbours of each node, 4 at most (kNone: the infinite side).
+  std::vector<std::uint32_t> neighbour(4 * nodes, kNone - 1);
+  std::vector<std::uint8_t> filled(nodes, 0);
+  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
+    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
+    if (a != kNone && filled[a] < 4)
+      neighbour[4 * a + filled[a]++] = b;
+    if (b != kNone && filled[b] < 4)
+      neighbour[4 * b + filled[b]++] = a;
+  }
+  // Triangles at each large point, through the band triangles.
+  const std::uint32_t n = table.vertex_count;
+  std::vector<std::uint32_t> offsets(n + 1, 0);
+  for (const std::uint32_t t : band_triangles)
+    for (int k = 0; k < 3; ++k)
+      if (large[table.corners[3 * t + k]])
+        ++offsets[table.corners[3 * t + k] + 1];
+  for (std::uint32_t v = 0; v < n; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> at(offsets[n]);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t i = 0; i < band_triangles.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = table.corners[3 * band_triangles[i] + k];
+        if (large[v])
+          at[fill[v]++] = i;
+      }
+  }
+  const auto label = [&outside](std::uint32_t node) {
+    return node == kNone ? std::uint8_t(1) : outside[node];
+  };
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (!large[v])
+      continue;
+    cells.clear();
+    bool seen[2] = {false, false};
+    for (std::uint32_t j = offsets[v]; j < offsets[v + 1]; ++j)
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t node = side_nodes[2 * at[j] + side];
+        seen[label(node)] = true;
+        if (node != kNone)
+          cells.push_back(node);
+      }
+    if (seen[0] && seen[1])
+      continue;
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    const std::uint8_t other = seen[1] ? 0 : 1;
+    std::uint32_t best = kNone;
+    int best_count = 0;
+    for (const std::uint32_t cell : cells) {
+      int count = 0;
+      for (int k = 0; k < filled[cell]; ++k)
+        count += label(neighbour[4 * cell + k]) == other ? 1 : 0;
+      if (count > best_count) {
+        best_count = count;
+        best = cell;
+      }
+    }
+    if (best != kNone)
+      outside[best] = other;
+  }
+}
+
+} // namespace
+
+VolumetricReport
+closeLargeRegionsByVolume(const TriangleTable& table,
+                          const std::vector<double>& xyz,
+                          const MatchingIndices& indices,
+                          std::vector<std::uint8_t>& in_mesh,
+                          std::size_t min_region_points)
+{
+  VolumetricReport report;
+  const std::uint32_t n = table.vertex_count;
+  const std::size_t triangle_count = table.triangleCount();
+  if (table.opposite.size() != 2 * triangle_count || n == 0)
+    return report;
+
+  // Open points, and their clusters (joined by Delaunay edges) that are large.
+  std::vector<std::uint8_t> open(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    open[v] = isClosedDisc(table, in_mesh, v) ? 0 : 1;
+  for (const std::uint32_t v : smallComponentPoints(table, in_mesh))
+    open[v] = 1;
+  std::vector<std::uint8_t> large(n, 0);
+  {
+    std::vector<std::uint8_t> seen(n, 0);
+    std::vector<std::uint32_t> cluster, stack;
+    for (std::uint32_t seed = 0; seed < n; ++seed) {
+      if (!open[seed] || seen[seed])
+        continue;
+      cluster.clear();
+      stack.assign(1, seed);
+      seen[seed] = 1;
+      while (!stack.empty()) {
+        const std::uint32_t v = stack.back();
+        stack.pop_back();
+        cluster.push_back(v);
+        for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t w = table.corners[3 * table.vertex_triangles[s] + k];
+            if (open[w] && !seen[w]) {
+              seen[w] = 1;
+              stack.push_back(w);
+            }
+          }
+      }
+      if (cluster.size() < min_region_points)
+        continue;
+      ++report.regions;
+      report.points += cluster.size();
+      for (const std::uint32_t v : cluster)
+        large[v] = 1;
+    }
+  }
+  if (report.regions == 0)
+    return report;
+
+  // The band: large-region points and their Delaunay neighbours. Its tetrahedra are
+  // those at band points; faces at band points have both of theirs in it.
+  std::vector<std::uint8_t> band(large);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (large[v])
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+        for (int k = 0; k < 3; ++k)
+          band[table.corners[3 * table.vertex_triangles[s] + k]] = 1;
+
+  // Outward sides of the matched triangles, from large components only.
+  std::vector<std::int8_t> facing(triangle_count, 0); // +1: normal of c0 c1 c2 is outward
+  {
+    std::vector<std::array<std::uint32_t, 3>> oriented;
+    std::vector<std::uint32_t> source;
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      if (in_mesh[t]) {
+        oriented.push_back({table.corners[3 * t], table.corners[3 * t + 1],
+                            table.corners[3 * t + 2]});
+        source.push_back(static_cast<std::uint32_t>(t));
+      }
+    const OrientationReport orientation_report = orientTriangles(oriented, xyz);
+    std::vector<std::size_t> component_size(orientation_report.components, 0);
+    for (const std::uint32_t c : orientation_report.component)
+      ++component_size[c];
+    const std::size_t largest =
+        component_size.empty() ? 0
+                               : *std::max_element(component_size.begin(), component_size.end());
+    for (std::size_t i = 0; i < oriented.size(); ++i) {
+      if (kReliableComponentRatio * component_size[orientation_report.component[i]] < largest)
+        continue;
+      const std::uint32_t t = source[i];
+      // Same cyclic order as the ascending corners: same normal.
+      const std::uint32_t* c = &table.corners[3 * t];
+      const auto& o = oriented[i];
+      const bool same = (o[0] == c[0] && o[1] == c[1]) || (o[0] == c[1] && o[1] == c[2]) ||
+                        (o[0] == c[2] && o[1] == c[0]);
+      facing[t] = same ? 1 : -1;
+    }
+  }
+
+  // The typical face: median size of the matched triangles.
+  double typical = 0.0;
+  {
+    std::vector<float> sizes;
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      if (in_mesh[t] && std::isfinite(table.size[t]))
+        sizes.push_back(table.size[t]);
+    if (sizes.empty())
+      for (std::size_t t = 0; t < triangle_count; ++t)
+        if (std::isfinite(table.size[t]))
+          sizes.push_back(table.size[t]);
+    if (sizes.empty())
+      return report;
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    typical = sizes[sizes.size() / 2];
+  }
+  if (!(typical > 0.0))
+    return report;
+
+  // Name the band's tetrahedra with node numbers, in the order met (deterministic).
+  std::vector<std::uint32_t> node(2 * triangle_count, kNone);
+  std::vector<std::uint32_t> band_triangles; // each face at a band point once
+  std::vector<std::uint32_t> side_nodes;     // per band triangle: its two nodes
+  std::size_t nodes = 0;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (!band[v])
+      continue;
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+      const std::uint32_t t = table.vertex_triangles[s];
+      const std::uint32_t* c = &table.corners[3 * t];
+      const std::uint32_t first_band = band[c[0]] ? c[0] : band[c[1]] ? c[1] : c[2];
+      if (first_band != v)
+        continue;
+      band_triangles.push_back(t);
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t name = cellName(table, t, side);
+        if (name == kNone) {
+          side_nodes.push_back(kNone);
+          continue;
+        }
+        if (node[name] == kNone)
+          node[name] = static_cast<std::uint32_t>(nodes++);
+        side_nodes.push_back(node[name]);
+      }
+    }
+  }
+  report.cells = nodes;
+
+  CutGraph graph(nodes);
+  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
+    const std::uint32_t t = band_triangles[i];
+    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
+    if (!in_mesh[t]) {
+      const double ratio = static_cast<double>(table.size[t]) / typical;
+      double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
+                                         : kLargestFaceCost;
+      cost *= 1.0 - 0.25 * std::min<int>(indices.absolute(t), 2);
+      if (a == kNone && b != kNone)
+        graph.toSource(b, cost);
+      else if (b == kNone && a != kNone)
+        graph.toSource(a, cost);
+      else if (a != kNone && b != kNone)
+        graph.link(a, b, cost, cost);
+    }
+    if (facing[t] == 0)
+      continue;
+    // Which side is in front: the one whose opposite vertex the outward normal sees.
+    const std::uint32_t* c = &table.corners[3 * t];
+    int front = -1;
+    for (int side = 0; side < 2 && front < 0; ++side) {
+      const std::uint32_t d = table.opposite[2 * t + side];
+      if (d == kNoOppositeVertex)
+        continue;
+      const double o = facing[t] * orientation(&xyz[3 * std::size_t(c[0])],
+                                               &xyz[3 * std::size_t(c[1])],
+                                               &xyz[3 * std::size_t(c[2])],
+                                               &xyz[3 * std::size_t(d)]);
+      front = o > 0.0 ? side : 1 - side;
+    }
+    if (front < 0)
+      continue;
+    const std::uint32_t outer = side_nodes[2 * i + front];
+    const std::uint32_t inner = side_nodes[2 * i + 1 - front];
+    if (outer != kNone)
+      graph.toSource(outer, kMatchedSideWeight);
+    if (inner != kNone)
+      graph.toSink(inner, kMatchedSideWeight);
+  }
+  std::vector<std::uint8_t> outside = graph.cut();
+  dentToEveryPoint(table, large, band_triangles, side_nodes, outside);
+
+  // The faces between the labels replace the triangles at the large regions' points.
+  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
+    const std::uint32_t t = band_triangles[i];
+    const std::uint32_t* c = &table.corners[3 * t];
+    if (!large[c[0]] && !large[c[1]] && !large[c[2]])
+      continue;
+    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
+    const bool out_a = a == kNone || outside[a];
+    const bool out_b = b == kNone || outside[b];
+    const std::uint8_t now = out_a != out_b ? 1 : 0;
+    if (now && !in_mesh[t])
+      ++report.added_triangles;
+    if (!now && in_mesh[t])
+      ++report.removed_triangles;
+    in_mesh[t] = now;
+  }
+  return report;
+}
+
+std::size_t
+removeNonManifoldEdges(const TriangleTable& table,
+                       const MatchingIndices& indices,
+                       std::vector<std::uint8_t>& in_mesh)
+{
+  std::size_t removed = 0;
+  std::vector<std::uint32_t> on_edge;
+  for (std::size_t e = 0; e < table.edgeCount(); ++e) {
+    on_edge.clear();
+    for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
+      if (in_mesh[table.edge_triangles[i]])
+        on_edge.push_back(table.edge_triangles[i]);
+    if (on_edge.size() <= 2)
+      continue;
+    std::sort(on_edge.begin(), on_edge.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const bool ma = indices.absolute(a) == 3, mb = indices.absolute(b) == 3;
+      if (ma != mb)
+        return mb; // unmatched first
+      if (table.size[a] != table.size[b])
+        return table.size[a] > table.size[b];
+      return a < b;
+    });
+    for (std::size_t i = 0; i + 2 < on_edge.size(); ++i) {
+      in_mesh[on_edge[i]] = 0;
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+} // namespace pcl_ufm
