@@ -995,18 +995,28 @@ class HoleCloser {
     const std::uint32_t n = table_.vertex_count;
     std::vector<std::uint8_t> seen(n, 0);
     std::vector<std::uint32_t> region, stack;
+    // Pieces leave points of their cluster unseen, possibly below the seed: sweep again
+    // until every open point was in a region.
+    for (bool swept_all = false; !swept_all;) {
+    swept_all = true;
     for (std::uint32_t seed = 0; seed < n; ++seed) {
       if (!bad_[seed] || seen[seed])
         continue;
+      swept_all = false;
       if (progress_ &&
           !progress_(static_cast<double>(seed) / static_cast<double>(n)))
         return;
+      // Breadth first, so that a cluster over the cap is taken as a ball around its
+      // lowest point; the rest of it seeds further pieces.
       region.clear();
       stack.assign(1, seed);
       seen[seed] = 1;
-      while (!stack.empty()) {
-        const std::uint32_t v = stack.back();
-        stack.pop_back();
+      for (std::size_t next = 0; next < stack.size(); ++next) {
+        const std::uint32_t v = stack[next];
+        if (region.size() >= limits_.piece_points) {
+          seen[v] = 0;
+          continue;
+        }
         region.push_back(v);
         for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
              ++s)
@@ -1020,7 +1030,7 @@ class HoleCloser {
       }
       ++report_.regions;
       std::sort(region.begin(), region.end());
-      bool solved = false;
+        bool solved = false;
       for (int step = 0; step <= limits_.growth_steps; ++step) {
         RegionSolver::Result result;
         if (trySolve(region, result)) {
@@ -1040,6 +1050,7 @@ class HoleCloser {
         ++report_.closed_regions;
       else
         ++report_.unclosed_regions;
+    }
     }
   }
 

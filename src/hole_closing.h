@@ -27,6 +27,9 @@ struct ClosingReport {
 /** Bounds on the exact search, so that closing ends in time linear in the cloud. */
 struct ClosingLimits {
   int growth_steps = 6;                 ///< rings added to a region without a solution
+  /** A cluster of open points larger than this is closed in pieces: balls of this many
+   * points (breadth first from the lowest point left), one after the other. */
+  std::size_t piece_points = 300;
   std::size_t region_triangles = 4000;  ///< free triangles above which a region is not
                                         ///< searched
   std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
@@ -51,7 +54,9 @@ struct ClosingLimits {
  * point's triangles form one disc, the triangles outside the region fixed. Choices follow
  * the UFM preference (larger M_f, then smaller size) by backtracking; a region without a
  * solution grows by one ring of points and is tried again. Only Delaunay triangles are
- * ever added, so no self-intersection can arise.
+ * ever added, so no self-intersection can arise. A region's solution must add no handle
+ * and no separate bubble; a cluster over ClosingLimits::piece_points is closed in
+ * pieces.
  *
  * \param in_mesh per triangle, 1 when in the mesh; updated
  * \param progress told the fraction of points scanned for clusters; when it answers
