@@ -70,6 +70,7 @@ add_library(pcl_ufm_core OBJECT
   src/hole_closing.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
+  src/min_cut.cpp
   src/memory_guard.cpp
   src/progress.cpp
   src/reconstruct_surface.cpp

@@ -3,10 +3,8 @@
 
 #include "gabriel_test.h"
 #include "hole_closing.h"
+#include "min_cut.h"
 #include "orientation.h"
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 
 #include <algorithm>
 #include <array>
@@ -18,6 +16,10 @@ namespace pcl_ufm {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+/** A tetrahedron that is not a node of the cut graph. */
+constexpr std::uint32_t kBeyond = 0xfffffffeu;
+/** Cut-graph nodes (tetrahedra) allowed per point of the cloud: about 60% of all. */
+constexpr std::size_t kVolumetricCellsPerPoint = 4;
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
  * costs (about 1 for a typical face). */
 constexpr double kMatchedSideWeight = 1000.0;
@@ -26,82 +28,6 @@ constexpr double kLargestFaceCost = 1.0e4;
 /** Components with fewer triangles than 1 / kReliableComponentRatio of the largest one
  * do not tell inside from outside (their outward side is a guess). */
 constexpr std::size_t kReliableComponentRatio = 100;
-
-using GraphTraits =
-    boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
-using Graph = boost::adjacency_list<
-    boost::vecS,
-    boost::vecS,
-    boost::directedS,
-    boost::no_property,
-    boost::property<
-        boost::edge_capacity_t,
-        double,
-        boost::property<boost::edge_residual_capacity_t,
-                        double,
-                        boost::property<boost::edge_reverse_t,
-                                        GraphTraits::edge_descriptor>>>>;
-
-/** Min-cut graph with paired reverse edges. */
-class CutGraph {
- public:
-  explicit CutGraph(std::size_t nodes)
-  : graph_(nodes + 2)
-  , capacity_(boost::get(boost::edge_capacity, graph_))
-  , reverse_(boost::get(boost::edge_reverse, graph_))
-  , source_(nodes)
-  , sink_(nodes + 1)
-  {}
-
-  /** Capacity \a forward from a to b and \a backward from b to a. */
-  void
-  link(std::size_t a, std::size_t b, double forward, double backward)
-  {
-    const auto ab = boost::add_edge(a, b, graph_).first;
-    const auto ba = boost::add_edge(b, a, graph_).first;
-    capacity_[ab] = forward;
-    capacity_[ba] = backward;
-    reverse_[ab] = ba;
-    reverse_[ba] = ab;
-  }
-  void
-  toSource(std::size_t a, double weight)
-  {
-    link(source_, a, weight, 0.0);
-  }
-  void
-  toSink(std::size_t a, double weight)
-  {
-    link(a, sink_, weight, 0.0);
-  }
-
-  /** Per node: 1 on the source (outside) side of a minimum cut. */
-  std::vector<std::uint8_t>
-  cut()
-  {
-    std::vector<boost::default_color_type> colour(boost::num_vertices(graph_));
-    boost::boykov_kolmogorov_max_flow(
-        graph_,
-        capacity_,
-        boost::get(boost::edge_residual_capacity, graph_),
-        reverse_,
-        boost::make_iterator_property_map(colour.begin(),
-                                          boost::get(boost::vertex_index, graph_)),
-        boost::get(boost::vertex_index, graph_),
-        source_,
-        sink_);
-    std::vector<std::uint8_t> outside(colour.size() - 2);
-    for (std::size_t i = 0; i < outside.size(); ++i)
-      outside[i] = colour[i] == boost::black_color ? 1 : 0;
-    return outside;
-  }
-
- private:
-  Graph graph_;
-  boost::property_map<Graph, boost::edge_capacity_t>::type capacity_;
-  boost::property_map<Graph, boost::edge_reverse_t>::type reverse_;
-  std::size_t source_, sink_;
-};
 
 /** The triangle with ascending corners a < b < c, or kNone: triangles are numbered in
  * lexicographic order, so a's list is sorted by corners. */
@@ -166,13 +92,15 @@ dentToEveryPoint(const TriangleTable& table,
 {
   const std::size_t nodes = outside.size();
   // Face neighbours of each node, 4 at most (kNone: the infinite side).
-  std::vector<std::uint32_t> neighbour(4 * nodes, kNone - 1);
+  std::vector<std::uint32_t> neighbour(4 * nodes, kBeyond);
   std::vector<std::uint8_t> filled(nodes, 0);
   for (std::size_t i = 0; i < band_triangles.size(); ++i) {
     const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
-    if (a != kNone && filled[a] < 4)
+    // Only what is known: the infinite side is outside, a tetrahedron beyond the nodes
+    // has no label.
+    if (a < kBeyond && b != kBeyond && filled[a] < 4)
       neighbour[4 * a + filled[a]++] = b;
-    if (b != kNone && filled[b] < 4)
+    if (b < kBeyond && a != kBeyond && filled[b] < 4)
       neighbour[4 * b + filled[b]++] = a;
   }
   // Triangles at each large point, through the band triangles.
@@ -252,7 +180,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
     open[v] = isClosedDisc(table, in_mesh, v) ? 0 : 1;
   for (const std::uint32_t v : smallComponentPoints(table, in_mesh))
     open[v] = 1;
-  std::vector<std::uint8_t> large(n, 0);
+  std::vector<std::vector<std::uint32_t>> clusters;
   {
     std::vector<std::uint8_t> seen(n, 0);
     std::vector<std::uint32_t> cluster, stack;
@@ -275,13 +203,49 @@ closeLargeRegionsByVolume(const TriangleTable& table,
             }
           }
       }
-      if (cluster.size() < min_region_points)
-        continue;
-      ++report.regions;
-      report.points += cluster.size();
-      for (const std::uint32_t v : cluster)
-        large[v] = 1;
+      if (cluster.size() >= min_region_points)
+        clusters.push_back(cluster);
     }
+  }
+  if (clusters.empty())
+    return report;
+
+  // Nodes of the cut graph: the tetrahedra at the large regions' points, numbered in the
+  // order met (deterministic). Smaller regions first, while the nodes stay within the
+  // budget (memory: a region of half a million open points has millions of them).
+  std::stable_sort(clusters.begin(),
+                   clusters.end(),
+                   [](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+                     return a.size() < b.size();
+                   });
+  const std::size_t budget = kVolumetricCellsPerPoint * std::size_t(n);
+  std::vector<std::uint32_t> node(2 * triangle_count, kNone);
+  std::size_t nodes = 0;
+  std::vector<std::uint8_t> large(n, 0);
+  std::vector<std::uint32_t> named;
+  for (const std::vector<std::uint32_t>& cluster : clusters) {
+    named.clear();
+    for (const std::uint32_t v : cluster)
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+        for (int side = 0; side < 2; ++side) {
+          const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
+          if (name != kNone && node[name] == kNone) {
+            node[name] = static_cast<std::uint32_t>(nodes++);
+            named.push_back(name);
+          }
+        }
+    if (nodes > budget) {
+      // Over the budget: this region and the larger ones are left to the exact closing.
+      for (const std::uint32_t name : named)
+        node[name] = kNone;
+      nodes -= named.size();
+      report.skipped_regions = clusters.size() - report.regions;
+      break;
+    }
+    ++report.regions;
+    report.points += cluster.size();
+    for (const std::uint32_t v : cluster)
+      large[v] = 1;
   }
   if (report.regions == 0)
     return report;
@@ -345,11 +309,11 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   if (!(typical > 0.0))
     return report;
 
-  // Name the band's tetrahedra with node numbers, in the order met (deterministic).
-  std::vector<std::uint32_t> node(2 * triangle_count, kNone);
+  // The faces at band points are the graph's: a face at a large point has both its
+  // tetrahedra among the nodes; a face further out may have one outside them (kBeyond),
+  // and then only tells the node on its other side where the matched surface is.
   std::vector<std::uint32_t> band_triangles; // each face at a band point once
   std::vector<std::uint32_t> side_nodes;     // per band triangle: its two nodes
-  std::size_t nodes = 0;
   for (std::uint32_t v = 0; v < n; ++v) {
     if (!band[v])
       continue;
@@ -359,22 +323,22 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       const std::uint32_t first_band = band[c[0]] ? c[0] : band[c[1]] ? c[1] : c[2];
       if (first_band != v)
         continue;
-      band_triangles.push_back(t);
+      std::uint32_t sides[2];
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t name = cellName(table, t, side);
-        if (name == kNone) {
-          side_nodes.push_back(kNone);
-          continue;
-        }
-        if (node[name] == kNone)
-          node[name] = static_cast<std::uint32_t>(nodes++);
-        side_nodes.push_back(node[name]);
+        sides[side] = name == kNone ? kNone : node[name] == kNone ? kBeyond : node[name];
       }
+      if ((sides[0] == kBeyond || sides[0] == kNone) &&
+          (sides[1] == kBeyond || sides[1] == kNone))
+        continue;
+      band_triangles.push_back(t);
+      side_nodes.push_back(sides[0]);
+      side_nodes.push_back(sides[1]);
     }
   }
   report.cells = nodes;
 
-  CutGraph graph(nodes);
+  MinCut graph(nodes);
   for (std::size_t i = 0; i < band_triangles.size(); ++i) {
     const std::uint32_t t = band_triangles[i];
     const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
@@ -383,12 +347,13 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
                                          : kLargestFaceCost;
       cost *= 1.0 - 0.25 * std::min<int>(indices.absolute(t), 2);
-      if (a == kNone && b != kNone)
-        graph.toSource(b, cost);
-      else if (b == kNone && a != kNone)
-        graph.toSource(a, cost);
-      else if (a != kNone && b != kNone)
-        graph.link(a, b, cost, cost);
+      const bool node_a = a < kBeyond, node_b = b < kBeyond;
+      if (a == kNone && node_b)
+        graph.addTerminal(b, cost, 0.0);
+      else if (b == kNone && node_a)
+        graph.addTerminal(a, cost, 0.0);
+      else if (node_a && node_b)
+        graph.addEdge(a, b, cost, cost);
     }
     if (facing[t] == 0)
       continue;
@@ -409,12 +374,15 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       continue;
     const std::uint32_t outer = side_nodes[2 * i + front];
     const std::uint32_t inner = side_nodes[2 * i + 1 - front];
-    if (outer != kNone)
-      graph.toSource(outer, kMatchedSideWeight);
-    if (inner != kNone)
-      graph.toSink(inner, kMatchedSideWeight);
+    if (outer < kBeyond)
+      graph.addTerminal(outer, kMatchedSideWeight, 0.0);
+    if (inner < kBeyond)
+      graph.addTerminal(inner, 0.0, kMatchedSideWeight);
   }
-  std::vector<std::uint8_t> outside = graph.cut();
+  graph.solve();
+  std::vector<std::uint8_t> outside(nodes);
+  for (std::uint32_t i = 0; i < nodes; ++i)
+    outside[i] = graph.onSourceSide(i) ? 1 : 0;
   dentToEveryPoint(table, large, band_triangles, side_nodes, outside);
 
   // The faces between the labels replace the triangles at the large regions' points.

@@ -12,6 +12,7 @@ namespace pcl_ufm {
 /** What the volumetric step did. */
 struct VolumetricReport {
   std::size_t regions = 0;           ///< clusters of open points labelled as a volume
+  std::size_t skipped_regions = 0;   ///< large ones left out: over the memory budget
   std::size_t points = 0;            ///< open points in them
   std::size_t cells = 0;             ///< Delaunay tetrahedra labelled inside or outside
   std::size_t added_triangles = 0;   ///< into the mesh at those points
@@ -30,7 +31,9 @@ constexpr std::size_t kVolumetricRegionPoints = 200;
  * the one behind inside; a face between an inside and an outside tetrahedron costs its
  * squared size (less where umbrellas picked it, nothing when matched). The triangles at
  * the open points are then replaced by the faces between the two labels: a closed set
- * of Delaunay faces, which the exact closing makes manifold afterwards. Needs the
+ * of Delaunay faces, which the exact closing makes manifold afterwards. Regions are
+ * taken smallest first while the tetrahedra stay within four per point of the cloud (the
+ * memory bound); the rest are left as they are. Needs the
  * table's opposite vertices; does nothing without them. Deterministic. */
 VolumetricReport
 closeLargeRegionsByVolume(const TriangleTable& table,

@@ -17,6 +17,7 @@ set(PCL_UFM_TESTS
   test_mesh_topology
   test_hole_closing
   test_patch_topology
+  test_min_cut
   test_orientation
   test_mesh_quality
   test_reconstruction_shapes

@@ -91,6 +91,9 @@ struct ReconstructionStatistics {
    * the matched triangles; the regions above then make that boundary manifold. */
   std::size_t volumetric_regions = 0;
   std::size_t volumetric_points = 0; ///< open points in them
+  /** Large clusters left to the exact closing alone: their tetrahedra were over the
+   * memory budget of the volumetric step (four per point of the cloud). */
+  std::size_t volumetric_skipped_regions = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing

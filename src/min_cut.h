@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** Minimum s-t cut of a graph with terminal capacities, by the augmenting-path method
+ * of Boykov and Kolmogorov (search trees grown from both terminals and reused), on flat
+ * arrays: per node a few words, per arc a head, its reverse and a residual capacity.
+ * Deterministic: the result depends only on the order in which edges were added. */
+class MinCut {
+ public:
+  explicit MinCut(std::size_t nodes);
+
+  /** Capacities from the source to \a node and from \a node to the sink (added up). */
+  void
+  addTerminal(std::uint32_t node, double source, double sink);
+  /** An edge with capacity \a forward from a to b and \a backward from b to a. */
+  void
+  addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward);
+
+  /** Computes a maximum flow; returns its value. Call once, after every edge. */
+  double
+  solve();
+  /** After solve(): whether \a node is on the source side of a minimum cut (reached from
+   * the source in the residual graph). */
+  bool
+  onSourceSide(std::uint32_t node) const
+  {
+    return parent_[node] != kFree && !in_sink_tree_[node];
+  }
+
+ private:
+  static constexpr std::int32_t kFree = -1;
+  static constexpr std::int32_t kTerminal = -2;
+  static constexpr std::int32_t kOrphan = -3;
+
+  void
+  build();
+  void
+  augment(std::uint32_t middle);
+  void
+  adoptOrphans();
+  void
+  activate(std::uint32_t node);
+
+  std::size_t nodes_;
+  // Edges as added, turned into CSR arcs by build().
+  struct Edge {
+    std::uint32_t a, b;
+    double forward, backward;
+  };
+  std::vector<Edge> edges_;
+  std::vector<double> terminal_; ///< source minus sink residual, per node
+  double flow_ = 0.0;
+
+  std::vector<std::uint32_t> first_;  ///< nodes + 1: arcs of node i are first_[i]..
+  std::vector<std::uint32_t> head_;   ///< per arc
+  std::vector<std::uint32_t> sister_; ///< per arc: its reverse
+  std::vector<double> residual_;      ///< per arc
+
+  std::vector<std::int32_t> parent_; ///< arc to the parent in its tree, or kFree etc.
+  std::vector<std::uint8_t> in_sink_tree_;
+  std::vector<std::uint32_t> stamp_, distance_;
+  std::vector<std::uint8_t> queued_;
+  std::vector<std::uint32_t> active_; ///< FIFO, read from active_head_
+  std::size_t active_head_ = 0;
+  std::vector<std::uint32_t> orphans_;
+  std::uint32_t time_ = 0;
+};
+
+} // namespace pcl_ufm

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Minimum cuts checked against their own certificate (a cut whose capacity equals the
+// flow is a minimum cut) and against Boost's Boykov-Kolmogorov on random graphs.
+#include "min_cut.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+struct RandomGraph {
+  std::size_t nodes;
+  std::vector<std::array<double, 2>> terminal; // source, sink capacity
+  struct Edge {
+    std::uint32_t a, b;
+    double forward, backward;
+  };
+  std::vector<Edge> edges;
+};
+
+RandomGraph
+randomGraph(std::size_t nodes, std::size_t edges, std::uint32_t seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> capacity(0.0, 10.0);
+  std::uniform_int_distribution<std::uint32_t> node(0, static_cast<std::uint32_t>(nodes - 1));
+  std::bernoulli_distribution some(0.3), zero(0.2);
+  RandomGraph g{nodes, std::vector<std::array<double, 2>>(nodes, {0.0, 0.0}), {}};
+  for (std::size_t i = 0; i < nodes; ++i) {
+    if (some(random))
+      g.terminal[i][0] = capacity(random);
+    if (some(random))
+      g.terminal[i][1] = capacity(random);
+  }
+  for (std::size_t e = 0; e < edges; ++e) {
+    const std::uint32_t a = node(random), b = node(random);
+    if (a == b)
+      continue;
+    g.edges.push_back({a, b, zero(random) ? 0.0 : capacity(random),
+                       zero(random) ? 0.0 : capacity(random)});
+  }
+  return g;
+}
+
+double
+boostFlow(const RandomGraph& g)
+{
+  using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+  using Graph = boost::adjacency_list<
+      boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+      boost::property<boost::edge_capacity_t, double,
+                      boost::property<boost::edge_residual_capacity_t, double,
+                                      boost::property<boost::edge_reverse_t,
+                                                      Traits::edge_descriptor>>>>;
+  Graph graph(g.nodes + 2);
+  auto capacity = boost::get(boost::edge_capacity, graph);
+  auto reverse = boost::get(boost::edge_reverse, graph);
+  const auto link = [&](std::size_t a, std::size_t b, double forward, double backward) {
+    const auto ab = boost::add_edge(a, b, graph).first;
+    const auto ba = boost::add_edge(b, a, graph).first;
+    capacity[ab] = forward;
+    capacity[ba] = backward;
+    reverse[ab] = ba;
+    reverse[ba] = ab;
+  };
+  for (std::size_t i = 0; i < g.nodes; ++i) {
+    link(g.nodes, i, g.terminal[i][0], 0.0);
+    link(i, g.nodes + 1, g.terminal[i][1], 0.0);
+  }
+  for (const auto& e : g.edges)
+    link(e.a, e.b, e.forward, e.backward);
+  std::vector<boost::default_color_type> colour(g.nodes + 2);
+  const auto index = boost::get(boost::vertex_index, graph);
+  return boost::boykov_kolmogorov_max_flow(
+      graph, capacity, boost::get(boost::edge_residual_capacity, graph), reverse,
+      boost::make_iterator_property_map(colour.begin(), index), index, g.nodes, g.nodes + 1);
+}
+
+TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
+{
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const std::size_t nodes = 5 + seed * 7;
+    const RandomGraph g = randomGraph(nodes, 3 * nodes, seed);
+    pcl_ufm::MinCut cut(g.nodes);
+    for (std::uint32_t i = 0; i < g.nodes; ++i)
+      cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
+    for (const auto& e : g.edges)
+      cut.addEdge(e.a, e.b, e.forward, e.backward);
+    const double flow = cut.solve();
+    // The capacity of the cut the labels make: source links into the sink side, sink
+    // links out of the source side, edges from the source side to the sink side.
+    double capacity = 0.0;
+    for (std::uint32_t i = 0; i < g.nodes; ++i)
+      capacity += cut.onSourceSide(i) ? g.terminal[i][1] : g.terminal[i][0];
+    for (const auto& e : g.edges) {
+      if (cut.onSourceSide(e.a) && !cut.onSourceSide(e.b))
+        capacity += e.forward;
+      if (cut.onSourceSide(e.b) && !cut.onSourceSide(e.a))
+        capacity += e.backward;
+    }
+    EXPECT_NEAR(capacity, flow, 1e-9 * (1.0 + flow)) << "seed " << seed;
+    EXPECT_NEAR(flow, boostFlow(g), 1e-9 * (1.0 + flow)) << "seed " << seed;
+  }
+}
+
+TEST(MinCut, ChainIsCutAtItsWeakestLink)
+{
+  // source -> 0 -> 1 -> 2 -> 3 -> sink, the link 1 -> 2 the weakest.
+  pcl_ufm::MinCut cut(4);
+  cut.addTerminal(0, 5.0, 0.0);
+  cut.addTerminal(3, 0.0, 5.0);
+  cut.addEdge(0, 1, 4.0, 0.0);
+  cut.addEdge(1, 2, 1.5, 0.0);
+  cut.addEdge(2, 3, 3.0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.solve(), 1.5);
+  EXPECT_TRUE(cut.onSourceSide(0));
+  EXPECT_TRUE(cut.onSourceSide(1));
+  EXPECT_FALSE(cut.onSourceSide(2));
+  EXPECT_FALSE(cut.onSourceSide(3));
+}
+
+TEST(MinCut, BothTerminalsOnOneNodeCancel)
+{
+  pcl_ufm::MinCut cut(1);
+  cut.addTerminal(0, 3.0, 2.0);
+  EXPECT_DOUBLE_EQ(cut.solve(), 2.0);
+  EXPECT_TRUE(cut.onSourceSide(0));
+}
+
+} // namespace
