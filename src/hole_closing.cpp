@@ -81,6 +81,8 @@ class RegionSolver {
                             ? limits.sat_total_conflicts
                             : limits.sat_base_conflicts +
                                   limits.sat_conflicts_per_point * table.vertex_count)
+  , total_node_budget_(limits.search_base_nodes +
+                       limits.search_nodes_per_point * table.vertex_count)
   {}
 
   /** Solves the region of \a points; on success the mesh is updated. */
@@ -141,6 +143,9 @@ class RegionSolver {
   bool
   solveBySat()
   {
+    // Out of budget: no instance to build.
+    if (sat_rounds_used_ >= limits_.sat_total_rounds || sat_conflicts_left_ == 0)
+      return false;
     CaDiCaL::Solver solver;
     solver.set("quiet", 1); // its progress messages go to stdout otherwise
     auto variable = [](std::uint32_t i) { return static_cast<int>(i) + 1; };
@@ -540,6 +545,7 @@ class RegionSolver {
   choose(std::uint32_t i)
   {
     ++nodes_;
+    ++total_nodes_;
     decision_[i] = chosen;
     trail_.push_back(i);
     for (int k = 0; k < 3; ++k) {
@@ -674,7 +680,7 @@ class RegionSolver {
   bool
   search()
   {
-    if (nodes_ > limits_.search_nodes) {
+    if (nodes_ > limits_.search_nodes || total_nodes_ > total_node_budget_) {
       aborted_ = true;
       return false;
     }
@@ -815,6 +821,8 @@ class RegionSolver {
   std::vector<std::uint32_t> patch_free_; ///< per patch triangle: free index or kNone
   std::vector<std::vector<std::uint32_t>> shape_cuts_;
   std::size_t nodes_ = 0;
+  std::size_t total_nodes_ = 0; ///< over all regions: bounds the whole closing
+  std::size_t total_node_budget_;
   bool aborted_ = false;
   std::size_t sat_rounds_used_ = 0; ///< over all regions: bounds the whole closing
   std::size_t sat_conflicts_left_;  ///< over all regions: bounds the whole closing

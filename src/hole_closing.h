@@ -33,6 +33,11 @@ struct ClosingLimits {
   std::size_t region_triangles = 4000;  ///< free triangles above which a region is not
                                         ///< searched
   std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
+  /** Backtracking steps over the whole closing, so that its time is linear in the cloud
+   * even when most of it is open: search_base_nodes + search_nodes_per_point times the
+   * points. */
+  std::size_t search_base_nodes = 1000000;
+  std::size_t search_nodes_per_point = 20;
   /** With CaDiCaL: free triangles above which a region is not tried at all; regions
    * past region_triangles or search_nodes go to the SAT solver. */
   std::size_t sat_region_triangles = 20000;

@@ -18,8 +18,13 @@ namespace {
 constexpr std::uint32_t kNone = 0xffffffffu;
 /** A tetrahedron that is not a node of the cut graph. */
 constexpr std::uint32_t kBeyond = 0xfffffffeu;
-/** Cut-graph nodes (tetrahedra) allowed per point of the cloud: about 60% of all. */
-constexpr std::size_t kVolumetricCellsPerPoint = 4;
+/** Cut-graph nodes (tetrahedra) allowed: kVolumetricCellsPerPoint per point of the
+ * cloud (more than the tetrahedra at a third of the points), but past
+ * kVolumetricCellsBase only kVolumetricCellsPerPointBeyond more per point, so that a
+ * million-point cloud stays within its memory (about 170 bytes a node). */
+constexpr std::size_t kVolumetricCellsPerPoint = 8;
+constexpr std::size_t kVolumetricCellsBase = 2000000;
+constexpr std::size_t kVolumetricCellsPerPointBeyond = 2;
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
  * costs (about 1 for a typical face). */
 constexpr double kMatchedSideWeight = 1000.0;
@@ -218,7 +223,9 @@ closeLargeRegionsByVolume(const TriangleTable& table,
                    [](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
                      return a.size() < b.size();
                    });
-  const std::size_t budget = kVolumetricCellsPerPoint * std::size_t(n);
+  const std::size_t budget =
+      std::min(kVolumetricCellsPerPoint * std::size_t(n),
+               kVolumetricCellsBase + kVolumetricCellsPerPointBeyond * std::size_t(n));
   std::vector<std::uint32_t> node(2 * triangle_count, kNone);
   std::size_t nodes = 0;
   std::vector<std::uint8_t> large(n, 0);

@@ -32,8 +32,8 @@ constexpr std::size_t kVolumetricRegionPoints = 200;
  * squared size (less where umbrellas picked it, nothing when matched). The triangles at
  * the open points are then replaced by the faces between the two labels: a closed set
  * of Delaunay faces, which the exact closing makes manifold afterwards. Regions are
- * taken smallest first while the tetrahedra stay within four per point of the cloud (the
- * memory bound); the rest are left as they are. Needs the
+ * taken smallest first while the tetrahedra stay within a memory bound (8 per point of
+ * the cloud, 2 million + 2 per point on large clouds); the rest are left as they are. Needs the
  * table's opposite vertices; does nothing without them. Deterministic. */
 VolumetricReport
 closeLargeRegionsByVolume(const TriangleTable& table,

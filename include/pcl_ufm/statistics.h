@@ -92,7 +92,8 @@ struct ReconstructionStatistics {
   std::size_t volumetric_regions = 0;
   std::size_t volumetric_points = 0; ///< open points in them
   /** Large clusters left to the exact closing alone: their tetrahedra were over the
-   * memory budget of the volumetric step (four per point of the cloud). */
+   * memory budget of the volumetric step (8 per point of the cloud, at
+   * most 2 million + 2 per point). */
   std::size_t volumetric_skipped_regions = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
