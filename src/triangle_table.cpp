@@ -79,8 +79,11 @@ buildTriangleTable(DelaunayFaces& faces,
       table.corners[3 * t + k] = faces.corners[3 * source + k];
     table.gabriel[t] = faces.gabriel[source];
     if (with_opposite) {
-      table.opposite[2 * t] = faces.opposite[2 * source];
-      table.opposite[2 * t + 1] = faces.opposite[2 * source + 1];
+      // Lower vertex first (the infinite one last): the triangulation's own order of a
+      // face's two sides depends on its memory layout, which must not show.
+      const std::uint32_t a = faces.opposite[2 * source], b = faces.opposite[2 * source + 1];
+      table.opposite[2 * t] = std::min(a, b);
+      table.opposite[2 * t + 1] = std::max(a, b);
     }
   }
   faces = DelaunayFaces();

@@ -20,8 +20,9 @@ struct TriangleTable {
   std::vector<std::uint32_t> corners; ///< 3t..3t+2, ascending
   std::vector<float> size;            ///< diameter of the circumcircle (2R); inf if flat
   std::vector<std::uint8_t> gabriel;  ///< 1: Gabriel face
-  /** 2t, 2t + 1: the vertices opposite t in its two Delaunay tetrahedra
-   * (kNoOppositeVertex: the infinite one); empty when the faces came without them. */
+  /** 2t, 2t + 1: the vertices opposite t in its two Delaunay tetrahedra, lower first
+   * (kNoOppositeVertex, the infinite one, last); empty when the faces came without
+   * them. */
   std::vector<std::uint32_t> opposite;
   /** Edge number of each side: 3t + 0 = (c0,c1), 3t + 1 = (c0,c2), 3t + 2 = (c1,c2). */
   std::vector<std::uint32_t> triangle_edges;

@@ -31,6 +31,50 @@ TEST(Determinism, SameMeshForOneTwoAndFourThreadsAndTwice)
   }
 }
 
+TEST(Determinism, VolumetricClosingToo)
+{
+  // Noise of a fifth of the spacing leaves a large open region: the volumetric step
+  // (minimum cut over tetrahedra) and the closing in pieces run. A heap used differently
+  // before each run must not show either (the triangulation's own face-side order
+  // depends on its memory layout).
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::torus, 8000, 0.20, 5);
+  std::vector<std::vector<pcl_ufm::Triangle>> meshes;
+  const unsigned int threads[4] = {1, 2, 1, 2};
+  for (int run = 0; run < 4; ++run) {
+    std::vector<std::vector<double>> clutter(run);
+    for (auto& v : clutter)
+      v.resize(5000 + 3000 * run);
+    pcl_ufm::Parameters parameters;
+    parameters.number_of_threads = threads[run];
+    pcl_ufm::ReconstructionStatistics statistics;
+    meshes.push_back(t::reconstruct(xyz, parameters, statistics));
+    ASSERT_FALSE(statistics.failed());
+    EXPECT_GT(statistics.volumetric_regions, 0u);
+  }
+  for (int run = 1; run < 4; ++run)
+    EXPECT_EQ(meshes[run], meshes[0]) << "run " << run;
+}
+
+TEST(Determinism, RegularGridThreeTimesInOneProcess)
+{
+  // Cospherical everywhere: every tie is met. The third run once differed from the
+  // others through the order of a face's two tetrahedra.
+  std::vector<float> xyz;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      for (int k = 0; k < 12; ++k)
+        xyz.insert(xyz.end(), {float(i), float(j), float(k)});
+  std::vector<std::vector<pcl_ufm::Triangle>> meshes;
+  for (int run = 0; run < 4; ++run) {
+    pcl_ufm::Parameters parameters;
+    parameters.number_of_threads = 1;
+    pcl_ufm::ReconstructionStatistics statistics;
+    meshes.push_back(t::reconstruct(xyz, parameters, statistics));
+  }
+  for (int run = 1; run < 4; ++run)
+    EXPECT_EQ(meshes[run], meshes[0]) << "run " << run;
+}
+
 TEST(Determinism, PaperScheduleToo)
 {
   const std::vector<float> xyz = t::sampleCoordinates(Shape::bumpy_sphere, 6000, 0.05, 4);

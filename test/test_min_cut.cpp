@@ -132,3 +132,29 @@ TEST(MinCut, BothTerminalsOnOneNodeCancel)
 }
 
 } // namespace
+
+namespace {
+
+TEST(MinCut, SameGraphSameCut)
+{
+  const RandomGraph g = randomGraph(3000, 9000, 7);
+  std::vector<std::vector<bool>> sides;
+  for (int run = 0; run < 4; ++run) {
+    std::vector<std::vector<double>> noise(run); // a different heap each run
+    for (auto& v : noise)
+      v.resize(1000 + 777 * run);
+    pcl_ufm::MinCut cut(g.nodes);
+    for (std::uint32_t i = 0; i < g.nodes; ++i)
+      cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
+    for (const auto& e : g.edges)
+      cut.addEdge(e.a, e.b, e.forward, e.backward);
+    cut.solve();
+    sides.emplace_back();
+    for (std::uint32_t i = 0; i < g.nodes; ++i)
+      sides.back().push_back(cut.onSourceSide(i));
+  }
+  for (int run = 1; run < 4; ++run)
+    EXPECT_EQ(sides[run], sides[0]) << "run " << run;
+}
+
+} // namespace
