@@ -77,12 +77,12 @@ class RegionSolver {
   , triangle_local_(table.triangleCount(), kNone)
 
   , edge_local_(table.edgeCount(), kNone)
+  , total_node_budget_(limits.search_base_nodes +
+                       limits.search_nodes_per_point * table.vertex_count)
   , sat_conflicts_left_(limits.sat_total_conflicts > 0
                             ? limits.sat_total_conflicts
                             : limits.sat_base_conflicts +
                                   limits.sat_conflicts_per_point * table.vertex_count)
-  , total_node_budget_(limits.search_base_nodes +
-                       limits.search_nodes_per_point * table.vertex_count)
   {}
 
   /** Solves the region of \a points; on success the mesh is updated. */
