@@ -50,10 +50,13 @@ struct Parameters {
    * neighbours) are removed first. Default true. */
   bool geometric_index = true;
 
-  /** Close what the matching left open: each cluster of points whose triangles are not
-   * one closed disc is re-triangulated with Delaunay triangles as a small exact problem
-   * (grown ring by ring where it has no solution), so that the mesh is watertight.
-   * false: stop where the matching stops, as the paper does. Default true. */
+  /** Close what the matching left open: clusters of 200 or more points whose triangles
+   * are not one closed disc are first closed as the boundary of a volume (Delaunay
+   * tetrahedra labelled inside or outside by a minimum cut that keeps the matched
+   * triangles); then each cluster is re-triangulated with Delaunay triangles as a small
+   * exact problem (grown ring by ring where it has no solution, without handles or
+   * separate bubbles), so that the mesh is watertight. false: stop where the matching
+   * stops, as the paper does. Default true. */
   bool close_holes = true;
 
   /** Worker threads for the per-point work; 0 picks the machine's core count. The mesh
