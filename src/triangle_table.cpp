@@ -118,10 +118,11 @@ buildTriangleTable(DelaunayFaces& faces,
 
   // Edges: each side (a, b) with a < b is bucketed at a; sorting a bucket by
   // (b, triangle) groups the triangles of one edge, in ascending triangle order.
+  // 8 bytes: this array (3 per triangle) is the largest of the whole reconstruction's
+  // peak, which is here.
   struct Side {
     std::uint32_t upper;
-    std::uint32_t triangle;
-    std::uint32_t side; // 0, 1, 2 as in TriangleTable::triangle_edges
+    std::uint32_t triangle_side; // 3 t + side, side 0, 1, 2 as in triangle_edges
   };
   std::vector<std::uint32_t> side_start(n + 1, 0);
   for (std::size_t t = 0; t < triangle_count; ++t) {
@@ -135,9 +136,9 @@ buildTriangleTable(DelaunayFaces& faces,
     for (std::size_t t = 0; t < triangle_count; ++t) {
       const std::uint32_t* c = &table.corners[3 * t];
       const auto tt = static_cast<std::uint32_t>(t);
-      sides[fill[c[0]]++] = Side{c[1], tt, 0};
-      sides[fill[c[0]]++] = Side{c[2], tt, 1};
-      sides[fill[c[1]]++] = Side{c[2], tt, 2};
+      sides[fill[c[0]]++] = Side{c[1], 3 * tt};
+      sides[fill[c[0]]++] = Side{c[2], 3 * tt + 1};
+      sides[fill[c[1]]++] = Side{c[2], 3 * tt + 2};
     }
   }
   table.triangle_edges.resize(3 * triangle_count);
@@ -150,7 +151,8 @@ buildTriangleTable(DelaunayFaces& faces,
     std::sort(sides.begin() + side_start[a],
               sides.begin() + side_start[a + 1],
               [](const Side& x, const Side& y) {
-                return x.upper != y.upper ? x.upper < y.upper : x.triangle < y.triangle;
+                return x.upper != y.upper ? x.upper < y.upper
+                                          : x.triangle_side < y.triangle_side;
               });
   for (std::uint32_t a = 0; a < n; ++a) {
     const auto begin = sides.begin() + side_start[a];
@@ -162,8 +164,8 @@ buildTriangleTable(DelaunayFaces& faces,
         table.edge_vertices.push_back(side->upper);
       }
       const auto edge = static_cast<std::uint32_t>(table.edge_offsets.size() - 1);
-      table.triangle_edges[3 * side->triangle + side->side] = edge;
-      table.edge_triangles[position++] = side->triangle;
+      table.triangle_edges[side->triangle_side] = edge;
+      table.edge_triangles[position++] = side->triangle_side / 3;
     }
   }
   table.edge_offsets.push_back(position);
