@@ -995,70 +995,83 @@ class HoleCloser {
     std::sort(region.begin(), region.end());
   }
 
-  /** Each cluster of open points (connected by Delaunay edges) as one region, grown by
-   * rings of mesh neighbours (Delaunay neighbours where it has none). */
+  /** The piece of open points around \a seed, breadth first over Delaunay edges, of at
+   * most ClosingLimits::piece_points points (a ball around the seed), ascending. Points
+   * beyond the cap stay unseen, to seed further pieces. */
+  void
+  collectPiece(std::uint32_t seed,
+               std::vector<std::uint8_t>& seen,
+               std::vector<std::uint32_t>& queue,
+               std::vector<std::uint32_t>& region)
+  {
+    region.clear();
+    queue.assign(1, seed);
+    seen[seed] = 1;
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const std::uint32_t v = queue[next];
+      if (region.size() >= limits_.piece_points) {
+        seen[v] = 0;
+        continue;
+      }
+      region.push_back(v);
+      for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
+          if (bad_[w] && !seen[w]) {
+            seen[w] = 1;
+            queue.push_back(w);
+          }
+        }
+    }
+    std::sort(region.begin(), region.end());
+  }
+
+  /** Solves \a region, growing it by rings of mesh neighbours (Delaunay neighbours where
+   * it has none) while it has no solution; returns whether it was solved. */
+  bool
+  closeRegion(std::vector<std::uint32_t>& region)
+  {
+    for (int step = 0; step <= limits_.growth_steps; ++step) {
+      RegionSolver::Result result;
+      if (trySolve(region, result))
+        return true;
+      if (result == RegionSolver::Result::too_large || step == limits_.growth_steps)
+        return false;
+      const std::size_t before = region.size();
+      growRegion(region, true);
+      if (region.size() == before)
+        growRegion(region, false);
+      if (region.size() == before)
+        return false;
+    }
+    return false;
+  }
+
+  /** Each cluster of open points (connected by Delaunay edges) as one region, in pieces
+   * where it is larger than the cap. */
   void
   closeClusters()
   {
     const std::uint32_t n = table_.vertex_count;
     std::vector<std::uint8_t> seen(n, 0);
-    std::vector<std::uint32_t> region, stack;
+    std::vector<std::uint32_t> region, queue;
     // Pieces leave points of their cluster unseen, possibly below the seed: sweep again
     // until every open point was in a region.
     for (bool swept_all = false; !swept_all;) {
-    swept_all = true;
-    for (std::uint32_t seed = 0; seed < n; ++seed) {
-      if (!bad_[seed] || seen[seed])
-        continue;
-      swept_all = false;
-      if (progress_ &&
-          !progress_(static_cast<double>(seed) / static_cast<double>(n)))
-        return;
-      // Breadth first, so that a cluster over the cap is taken as a ball around its
-      // lowest point; the rest of it seeds further pieces.
-      region.clear();
-      stack.assign(1, seed);
-      seen[seed] = 1;
-      for (std::size_t next = 0; next < stack.size(); ++next) {
-        const std::uint32_t v = stack[next];
-        if (region.size() >= limits_.piece_points) {
-          seen[v] = 0;
+      swept_all = true;
+      for (std::uint32_t seed = 0; seed < n; ++seed) {
+        if (!bad_[seed] || seen[seed])
           continue;
-        }
-        region.push_back(v);
-        for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
-             ++s)
-          for (int k = 0; k < 3; ++k) {
-            const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
-            if (bad_[w] && !seen[w]) {
-              seen[w] = 1;
-              stack.push_back(w);
-            }
-          }
+        swept_all = false;
+        if (progress_ && !progress_(static_cast<double>(seed) / static_cast<double>(n)))
+          return;
+        collectPiece(seed, seen, queue, region);
+        ++report_.regions;
+        if (closeRegion(region))
+          ++report_.closed_regions;
+        else
+          ++report_.unclosed_regions;
       }
-      ++report_.regions;
-      std::sort(region.begin(), region.end());
-        bool solved = false;
-      for (int step = 0; step <= limits_.growth_steps; ++step) {
-        RegionSolver::Result result;
-        if (trySolve(region, result)) {
-          solved = true;
-          break;
-        }
-        if (result == RegionSolver::Result::too_large || step == limits_.growth_steps)
-          break;
-        const std::size_t before = region.size();
-        growRegion(region, true);
-        if (region.size() == before)
-          growRegion(region, false);
-        if (region.size() == before)
-          break;
-      }
-      if (solved)
-        ++report_.closed_regions;
-      else
-        ++report_.unclosed_regions;
-    }
     }
   }
 

@@ -536,12 +536,7 @@ grid12Cubed()
   // 1728 points on an integer grid: every cube's 8 corners are cospherical. A solid
   // block, not a surface (an 8^3 grid does get closed through its inner points, the
   // 12^3 one ends with 815 points open after ~25 s of closing).
-  std::vector<float> xyz;
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j)
-      for (int k = 0; k < 12; ++k)
-        xyz.insert(xyz.end(), {float(i), float(j), float(k)});
-  return xyz;
+  return t::integerGrid(12);
 }
 
 TEST(BadInputCorpus, RegularGrid12Cubed)

@@ -59,11 +59,7 @@ TEST(Determinism, RegularGridThreeTimesInOneProcess)
 {
   // Cospherical everywhere: every tie is met. The third run once differed from the
   // others through the order of a face's two tetrahedra.
-  std::vector<float> xyz;
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j)
-      for (int k = 0; k < 12; ++k)
-        xyz.insert(xyz.end(), {float(i), float(j), float(k)});
+  const std::vector<float> xyz = t::integerGrid(12);
   std::vector<std::vector<pcl_ufm::Triangle>> meshes;
   for (int run = 0; run < 4; ++run) {
     pcl_ufm::Parameters parameters;

@@ -41,6 +41,17 @@ viewOf(const std::vector<float>& xyz)
   return view;
 }
 
+std::vector<float>
+integerGrid(int side)
+{
+  std::vector<float> xyz;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j)
+      for (int k = 0; k < side; ++k)
+        xyz.insert(xyz.end(), {float(i), float(j), float(k)});
+  return xyz;
+}
+
 std::vector<Triangle>
 reconstruct(const std::vector<float>& xyz,
             const Parameters& parameters,

@@ -25,6 +25,10 @@ sampleCoordinates(samples::Shape shape,
 PointView
 viewOf(const std::vector<float>& xyz);
 
+/** The points of a side x side x side integer grid (every cube's corners cospherical). */
+std::vector<float>
+integerGrid(int side);
+
 /** Runs reconstructSurface on a flat array with \a parameters. */
 std::vector<Triangle>
 reconstruct(const std::vector<float>& xyz,
