@@ -52,6 +52,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # FLANN (the point normals' k-d tree) is used through its headers only.
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_package(OpenMP)
+# TBB (Debian libtbb-dev, which libpcl-dev pulls in) lets CGAL insert the Delaunay
+# points in parallel; without it the insertion is sequential, with the same result.
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
 
 set(PCL_UFM_WARNINGS -Wall -Wextra)
 
@@ -95,6 +99,13 @@ else()
   message(STATUS "pcl_ufm: CaDiCaL not found: large closing regions stay open")
 endif()
 target_link_libraries(pcl_ufm_core PRIVATE CGAL::CGAL Eigen3::Eigen)
+if(TARGET CGAL::TBB_support)
+  message(STATUS "pcl_ufm: parallel Delaunay insertion with TBB")
+  target_link_libraries(pcl_ufm_core PRIVATE CGAL::TBB_support)
+  set(PCL_UFM_TBB_LIBRARY CGAL::TBB_support)
+else()
+  message(STATUS "pcl_ufm: TBB not found: the Delaunay insertion is sequential")
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_ufm_core PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -108,7 +119,7 @@ target_include_directories(pcl_ufm PUBLIC
 target_compile_options(pcl_ufm PRIVATE ${PCL_UFM_WARNINGS})
 target_compile_definitions(pcl_ufm PRIVATE PCL_UFM_BUILDING_LIBRARY)
 target_link_libraries(pcl_ufm PUBLIC pcl_common pcl_search pcl_kdtree)
-target_link_libraries(pcl_ufm PRIVATE CGAL::CGAL ${PCL_UFM_SAT_LIBRARY})
+target_link_libraries(pcl_ufm PRIVATE CGAL::CGAL ${PCL_UFM_SAT_LIBRARY} ${PCL_UFM_TBB_LIBRARY})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_ufm PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -19,6 +19,7 @@
   <depend>eigen</depend>
   <depend>boost</depend>
   <depend>flann</depend>
+  <depend>tbb</depend>
   <test_depend>gtest</test_depend>
 
   <!-- The ROS 1 node (ros/). A plain CMake build skips it when these are missing

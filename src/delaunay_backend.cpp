@@ -8,6 +8,10 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <CGAL/Spatial_lock_grid_3.h>
+#include <tbb/task_arena.h>
+#endif
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <algorithm>
@@ -22,6 +26,153 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
 using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using PointWithIndex = std::pair<Kernel::Point_3, std::uint32_t>;
+
+#ifdef CGAL_LINKED_WITH_TBB
+using ParallelDataStructure =
+    CGAL::Triangulation_data_structure_3<VertexBase,
+                                         CGAL::Delaunay_triangulation_cell_base_3<Kernel>,
+                                         CGAL::Parallel_tag>;
+using ParallelDelaunay = CGAL::Delaunay_triangulation_3<Kernel, ParallelDataStructure>;
+using LockGrid = CGAL::Spatial_lock_grid_3<CGAL::Tag_priority_blocking>;
+
+// Below this many points the parallel insertion's locking costs more than it saves.
+constexpr std::size_t kParallelInsertionPoints = 50000;
+// Cells per axis of the lock grid fitted to the cloud's bounding box: a loose grid
+// (CGAL's default of the unit cube) makes the parallel insertion slower than sequential.
+constexpr int kLockGridCellsPerAxis = 50;
+#endif
+
+std::vector<PointWithIndex>
+pointsWithIndices(const std::vector<double>& xyz)
+{
+  const std::size_t n = xyz.size() / 3;
+  std::vector<PointWithIndex> points;
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    points.emplace_back(Kernel::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
+                        static_cast<std::uint32_t>(i));
+  return points;
+}
+
+/** Inserts the points one by one. Returns false when progress said stop. */
+bool
+insertSequentially(const std::vector<double>& xyz,
+                   Delaunay& triangulation,
+                   const StageProgress& progress)
+{
+  std::vector<PointWithIndex> points = pointsWithIndices(xyz);
+  const std::size_t n = points.size();
+  // What CGAL's range insertion of (point, index) pairs does, spelled out so that
+  // progress can be reported and a cancel honoured between points: a Hilbert sort,
+  // then each point located from the vertex inserted before it.
+  CGAL::spatial_sort(points.begin(),
+                     points.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<
+                         Kernel, CGAL::First_of_pair_property_map<PointWithIndex>>());
+  constexpr std::size_t kPointsPerReport = 16384;
+  Delaunay::Vertex_handle hint;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % kPointsPerReport == 0 && progress &&
+        !progress(static_cast<double>(i) / static_cast<double>(n)))
+      return false;
+    const Delaunay::Vertex_handle vertex = triangulation.insert(points[i].first, hint);
+    // A point equal to one already inserted returns that vertex: the input is
+    // distinct, so this never relabels.
+    vertex->info() = points[i].second;
+    hint = vertex;
+  }
+  return true;
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+/** Inserts the points with CGAL's parallel insertion on \a threads threads. The result
+ * is the same triangulation as the sequential one: CGAL's symbolic perturbation makes
+ * the 3D Delaunay triangulation unique for any insertion order, and everything taken
+ * from it is canonicalised afterwards. One range insertion: splitting it (to report
+ * progress or honour a cancel in between) cost a fifth of the gain at 1M points, so
+ * progress hears only its start and its end. Returns false when progress said stop. */
+bool
+insertInParallel(const std::vector<double>& xyz,
+                 ParallelDelaunay& triangulation,
+                 unsigned int threads,
+                 const StageProgress& progress)
+{
+  if (progress && !progress(0.0))
+    return false;
+  const std::vector<PointWithIndex> points = pointsWithIndices(xyz);
+  tbb::task_arena arena(static_cast<int>(threads));
+  arena.execute([&] { triangulation.insert(points.begin(), points.end()); });
+  if (progress && !progress(1.0))
+    return false;
+  return true;
+}
+#endif
+
+/** Each finite face of \a triangulation once, with the vertices opposite it in its two
+ * cells, into \a faces. */
+template <typename Triangulation>
+void
+extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
+{
+  const std::size_t facet_count = triangulation.number_of_finite_facets();
+  faces.corners.reserve(3 * facet_count);
+  std::vector<std::uint32_t>& opposite = faces.opposite;
+  opposite.reserve(2 * facet_count);
+  using VertexHandle = typename Triangulation::Vertex_handle;
+  const auto vertexIndex = [&triangulation](VertexHandle vertex) {
+    return triangulation.is_infinite(vertex) ? kNoOppositeVertex : vertex->info();
+  };
+  for (auto facet = triangulation.finite_facets_begin();
+       facet != triangulation.finite_facets_end();
+       ++facet) {
+    const auto cell = facet->first;
+    const int facing = facet->second;
+    std::uint32_t corner[3];
+    for (int k = 0; k < 3; ++k)
+      corner[k] = cell->vertex(Triangulation::vertex_triple_index(facing, k))->info();
+    std::sort(corner, corner + 3);
+    faces.corners.insert(faces.corners.end(), corner, corner + 3);
+    const auto neighbour = cell->neighbor(facing);
+    opposite.push_back(vertexIndex(cell->vertex(facing)));
+    opposite.push_back(
+        vertexIndex(neighbour->vertex(triangulation.mirror_index(cell, facing))));
+  }
+}
+
+/** Builds the triangulation, extracts its faces and frees it. Returns false when
+ * progress said stop. */
+bool
+triangulateAndExtract(const std::vector<double>& xyz,
+                      DelaunayFaces& faces,
+                      unsigned int threads,
+                      const StageProgress& progress)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads >= 2 && xyz.size() / 3 >= kParallelInsertionPoints) {
+    CGAL::Bbox_3 box;
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+      box += CGAL::Bbox_3(xyz[i], xyz[i + 1], xyz[i + 2], xyz[i], xyz[i + 1], xyz[i + 2]);
+    LockGrid locks(box, kLockGridCellsPerAxis);
+    ParallelDelaunay triangulation(&locks);
+    if (!insertInParallel(xyz, triangulation, threads, progress))
+      return false;
+    faces.dimension = triangulation.dimension();
+    if (faces.dimension == 3)
+      extractFaces(triangulation, faces);
+    return true;
+  }
+#else
+  (void)threads;
+#endif
+  Delaunay triangulation;
+  if (!insertSequentially(xyz, triangulation, progress))
+    return false;
+  faces.dimension = triangulation.dimension();
+  if (faces.dimension == 3)
+    extractFaces(triangulation, faces);
+  return true;
+}
 
 } // namespace
 
@@ -30,75 +181,20 @@ computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
                      std::string& error,
                      unsigned int threads,
-                     const StageProgress& progress)
+                     const StageProgress& progress,
+                     unsigned int insertion_threads)
 {
   faces = DelaunayFaces();
-  const std::size_t n = xyz.size() / 3;
   try {
-    Delaunay triangulation;
-    {
-      std::vector<std::pair<Kernel::Point_3, std::uint32_t>> points;
-      points.reserve(n);
-      for (std::size_t i = 0; i < n; ++i)
-        points.emplace_back(Kernel::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
-                            static_cast<std::uint32_t>(i));
-      // What CGAL's range insertion of (point, index) pairs does, spelled out so that
-      // progress can be reported and a cancel honoured between points: a Hilbert sort,
-      // then each point located from the vertex inserted before it.
-      using PointWithIndex = std::pair<Kernel::Point_3, std::uint32_t>;
-      CGAL::spatial_sort(
-          points.begin(),
-          points.end(),
-          CGAL::Spatial_sort_traits_adapter_3<
-              Kernel, CGAL::First_of_pair_property_map<PointWithIndex>>());
-      constexpr std::size_t kPointsPerReport = 16384;
-      Delaunay::Vertex_handle hint;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i % kPointsPerReport == 0 && progress &&
-            !progress(static_cast<double>(i) / static_cast<double>(n))) {
-          faces = DelaunayFaces();
-          faces.cancelled = true;
-          return true;
-        }
-        const Delaunay::Vertex_handle vertex =
-            triangulation.insert(points[i].first, hint);
-        // A point equal to one already inserted returns that vertex: the input is
-        // distinct, so this never relabels.
-        vertex->info() = points[i].second;
-        hint = vertex;
-      }
+    if (!triangulateAndExtract(xyz, faces, insertion_threads, progress)) {
+      faces = DelaunayFaces();
+      faces.cancelled = true;
+      return true;
     }
-    faces.dimension = triangulation.dimension();
     // Gabriel tests assume dimension 3.
     if (faces.dimension < 3)
       return true;
-
-    // Each finite face once, with the vertices opposite it in its two cells; the
-    // triangulation is freed before the Gabriel tests, which need only these arrays.
-    const std::size_t facet_count = triangulation.number_of_finite_facets();
-    faces.corners.reserve(3 * facet_count);
-    std::vector<std::uint32_t>& opposite = faces.opposite;
-    opposite.reserve(2 * facet_count);
-    const auto vertexIndex = [&triangulation](Delaunay::Vertex_handle vertex) {
-      return triangulation.is_infinite(vertex) ? kNoOppositeVertex : vertex->info();
-    };
-    for (auto facet = triangulation.finite_facets_begin();
-         facet != triangulation.finite_facets_end();
-         ++facet) {
-      const auto cell = facet->first;
-      const int facing = facet->second;
-      std::uint32_t corner[3];
-      for (int k = 0; k < 3; ++k)
-        corner[k] = cell->vertex(Delaunay::vertex_triple_index(facing, k))->info();
-      std::sort(corner, corner + 3);
-      faces.corners.insert(faces.corners.end(), corner, corner + 3);
-      const auto neighbour = cell->neighbor(facing);
-      opposite.push_back(vertexIndex(cell->vertex(facing)));
-      opposite.push_back(
-          vertexIndex(neighbour->vertex(triangulation.mirror_index(cell, facing))));
-    }
-    Delaunay().swap(triangulation);
-    faces.gabriel = gabrielFlags(xyz, faces.corners, opposite, threads);
+    faces.gabriel = gabrielFlags(xyz, faces.corners, faces.opposite, threads);
   } catch (const std::bad_alloc&) {
     faces = DelaunayFaces();
     error = "out of memory while building the Delaunay triangulation";

@@ -25,6 +25,8 @@ struct DelaunayFaces {
 /** Builds the Delaunay triangulation of \a xyz (3 doubles per point, all finite and
  * distinct) with CGAL's exact predicates, extracts its finite faces, frees it, and
  * tests the faces for the Gabriel property (exactly, across \a threads).
+ * The insertion runs on \a insertion_threads: from 2 on (and 50,000 points), CGAL's
+ * parallel insertion where the library was built with TBB, giving the same faces.
  * Returns false with \a error set when CGAL fails or memory runs out. A dimension below
  * 3 is not an error here: faces are then left empty and \a faces.dimension tells.
  * \a progress is told the fraction of points inserted; when it answers false the
@@ -34,6 +36,7 @@ computeDelaunayFaces(const std::vector<double>& xyz,
                      DelaunayFaces& faces,
                      std::string& error,
                      unsigned int threads = 1,
-                     const StageProgress& progress = {});
+                     const StageProgress& progress = {},
+                     unsigned int insertion_threads = 1);
 
 } // namespace pcl_ufm

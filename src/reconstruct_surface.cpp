@@ -187,11 +187,20 @@ runPipeline(const PointView& points,
   if (!progress.report(Stage::delaunay, 0.0))
     return cancelled();
   // The point normals need only the points: with a second thread they are computed
-  // while the (sequential) Delaunay insertion runs, off the critical path.
-  ConcurrentNormals normals(usable.xyz, threads, parameters.geometric_index && threads >= 2);
+  // while the Delaunay insertion runs, off the critical path. The insertion gets the
+  // threads left (parallel from 2): at 2 threads the normals' thread beside a sequential
+  // insertion was faster than a parallel insertion followed by the normals on both
+  // (noisy Igea 100k: 0.54 s against 0.64 s for the stage; 1M: 4.8 s against 5.7 s).
+  const bool concurrent_normals = parameters.geometric_index && threads >= 2;
+  ConcurrentNormals normals(usable.xyz, threads, concurrent_normals);
+  const unsigned int insertion_threads = concurrent_normals ? threads - 1 : threads;
   DelaunayFaces faces;
-  if (!computeDelaunayFaces(
-          usable.xyz, faces, error, threads, progress.stage(Stage::delaunay)))
+  if (!computeDelaunayFaces(usable.xyz,
+                            faces,
+                            error,
+                            threads,
+                            progress.stage(Stage::delaunay),
+                            insertion_threads))
     return fail(statistics, Failure::internal_error, error);
   if (faces.cancelled)
     return cancelled();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -49,6 +50,48 @@ TEST(DelaunayBackend, LowDimensionIsReportedNotMeshed)
   const std::vector<double> line = {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3};
   ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(line, faces, error));
   EXPECT_EQ(faces.dimension, 1);
+}
+
+/** Every face as (corners, opposite vertices lower first, Gabriel flag), sorted: the
+ * triangulation's content independent of its iteration order. */
+std::vector<std::array<std::uint32_t, 6>>
+canonicalFaces(const pcl_ufm::DelaunayFaces& faces)
+{
+  std::vector<std::array<std::uint32_t, 6>> result(faces.gabriel.size());
+  for (std::size_t t = 0; t < result.size(); ++t) {
+    const std::uint32_t a = faces.opposite[2 * t];
+    const std::uint32_t b = faces.opposite[2 * t + 1];
+    result[t] = {faces.corners[3 * t],
+                 faces.corners[3 * t + 1],
+                 faces.corners[3 * t + 2],
+                 std::min(a, b),
+                 std::max(a, b),
+                 faces.gabriel[t]};
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+// Clouds large enough for the parallel insertion (where TBB is linked): the faces must
+// be those of the sequential insertion, also on a grid, where every cube's eight
+// corners are cospherical and only CGAL's symbolic perturbation decides.
+TEST(DelaunayBackend, ParallelInsertionGivesTheSequentialFaces)
+{
+  std::vector<double> grid;
+  for (int x = 0; x < 40; ++x)
+    for (int y = 0; y < 40; ++y)
+      for (int z = 0; z < 40; ++z)
+        grid.insert(grid.end(), {double(x), double(y), double(z)});
+  for (const std::vector<double>& xyz : {randomPoints(60000, 11), grid}) {
+    pcl_ufm::DelaunayFaces sequential, parallel;
+    std::string error;
+    ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, sequential, error, 1)) << error;
+    ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, parallel, error, 2, {}, 2)) << error;
+    ASSERT_EQ(sequential.dimension, 3);
+    ASSERT_EQ(parallel.dimension, 3);
+    ASSERT_EQ(sequential.gabriel.size(), parallel.gabriel.size());
+    EXPECT_TRUE(canonicalFaces(sequential) == canonicalFaces(parallel));
+  }
 }
 
 TEST(TriangleTable, CanonicalAndConsistent)
