@@ -41,7 +41,16 @@ OrientationReport
 orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
                 const std::vector<double>& xyz)
 {
+  return orientTriangles(triangles, xyz, {});
+}
+
+OrientationReport
+orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                const std::vector<double>& xyz,
+                const std::vector<std::int8_t>& hints)
+{
   OrientationReport report;
+  const bool hinted = !hints.empty();
   const std::size_t count = triangles.size();
   std::vector<Side> sides;
   sides.reserve(3 * count);
@@ -85,6 +94,33 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     std::swap(neighbour[3 * t], neighbour[3 * t + 2]);
   };
 
+  // Hinted triangles first: each takes its known side, and the unhinted ones around
+  // them follow breadth first, from all hinted triangles at once.
+  std::vector<std::uint8_t> placed(count, 0);
+  if (hinted) {
+    std::vector<std::uint32_t> queue;
+    for (std::size_t t = 0; t < count; ++t)
+      if (hints[t] != 0) {
+        if (hints[t] < 0)
+          flip(static_cast<std::uint32_t>(t));
+        placed[t] = 1;
+        queue.push_back(static_cast<std::uint32_t>(t));
+      }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t t = queue[head];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t u = neighbour[3 * t + k];
+        if (u == kNone || placed[u])
+          continue;
+        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        if (direction(triangles[u], a, b) == 1)
+          flip(u);
+        placed[u] = 1;
+        queue.push_back(u);
+      }
+    }
+  }
+
   std::vector<std::uint32_t> component(count, kNone);
   std::vector<std::uint32_t> stack;
   std::vector<std::uint32_t> members;
@@ -95,6 +131,9 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     members.clear();
     component[seed] = id;
     stack.push_back(static_cast<std::uint32_t>(seed));
+    // A component reached by the hints is oriented already: only its members are
+    // collected.
+    const bool oriented = placed[seed] != 0;
     while (!stack.empty()) {
       const std::uint32_t t = stack.back();
       stack.pop_back();
@@ -105,12 +144,14 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
           continue;
         // Neighbours walk a shared edge in opposite directions.
         const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        if (direction(triangles[u], a, b) == 1)
+        if (!oriented && direction(triangles[u], a, b) == 1)
           flip(u);
         component[u] = id;
         stack.push_back(u);
       }
     }
+    if (oriented)
+      continue;
 
     // Outward: positive signed volume about the component's centroid.
     double centroid[3] = {0.0, 0.0, 0.0};
@@ -141,7 +182,10 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       if (u != kNone && u > t &&
           direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1) {
         ++report.conflicts;
-        report.removed.push_back(u); // the later one, should the caller cut the seam
+        // Should the caller cut the seam: the unhinted one, else the later one.
+        report.removed.push_back(hinted && hints[u] != 0 && hints[t] == 0
+                                     ? static_cast<std::uint32_t>(t)
+                                     : u);
       }
     }
   report.component = std::move(component);
@@ -151,16 +195,24 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   return report;
 }
 
+namespace {
+
+/** Orients, then removes the triangles at the conflicting edges and orients the rest. */
 OrientationReport
-orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles,
-                            const std::vector<double>& xyz)
+orientAndCut(std::vector<std::array<std::uint32_t, 3>>& triangles,
+             const std::vector<double>& xyz,
+             const std::vector<std::int8_t>& hints)
 {
-  OrientationReport first = orientTriangles(triangles, xyz);
+  // The hints refer to the corner order as given: keep it for the second pass.
+  const std::vector<std::array<std::uint32_t, 3>> given =
+      hints.empty() ? std::vector<std::array<std::uint32_t, 3>>() : triangles;
+  OrientationReport first = orientTriangles(triangles, xyz, hints);
   if (first.conflicts == 0) {
     first.removed.clear();
     return first;
   }
   std::vector<std::array<std::uint32_t, 3>> kept;
+  std::vector<std::int8_t> kept_hints;
   kept.reserve(triangles.size() - first.removed.size());
   std::size_t next_removed = 0;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
@@ -168,13 +220,40 @@ orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles
       ++next_removed;
       continue;
     }
-    kept.push_back(triangles[t]);
+    kept.push_back(hints.empty() ? triangles[t] : given[t]);
+    if (!hints.empty())
+      kept_hints.push_back(hints[t]);
   }
   triangles.swap(kept);
   // Components may have split: orient again, outward per component.
-  OrientationReport second = orientTriangles(triangles, xyz);
+  OrientationReport second = orientTriangles(triangles, xyz, kept_hints);
   second.removed = std::move(first.removed);
   return second;
+}
+
+} // namespace
+
+OrientationReport
+orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            const std::vector<double>& xyz,
+                            const std::vector<std::int8_t>& hints)
+{
+  if (hints.empty())
+    return orientAndCut(triangles, xyz, hints);
+  // A hint can be wrong where the closing rebuilt the surface after the labelling:
+  // both orientations are cut, and the one that removes fewer triangles is kept.
+  std::vector<std::array<std::uint32_t, 3>> plain = triangles;
+  OrientationReport plain_report = orientAndCut(plain, xyz, {});
+  if (plain_report.removed.empty()) {
+    triangles.swap(plain);
+    return plain_report;
+  }
+  OrientationReport hinted_report = orientAndCut(triangles, xyz, hints);
+  if (plain_report.removed.size() <= hinted_report.removed.size()) {
+    triangles.swap(plain);
+    return plain_report;
+  }
+  return hinted_report;
 }
 
 } // namespace pcl_ufm

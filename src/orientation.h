@@ -28,13 +28,30 @@ OrientationReport
 orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
                 const std::vector<double>& xyz);
 
+/** As orientTriangles, but where \a hints (one per triangle, or empty) is +1 the
+ * triangle keeps its corner order and where it is -1 it is reversed: an outward side
+ * known from elsewhere (the inside/outside labels of the volumetric step). The
+ * unhinted triangles take the orientation of their hinted neighbours, breadth first
+ * from all hinted triangles at once; components without any hint are oriented as
+ * orientTriangles does. Conflicts are then where two hints disagree or the propagation
+ * met itself: local defects, not a seam wherever a depth-first walk happened to close
+ * a loop. At a conflicting edge the unhinted triangle is the one a cut should remove
+ * (the later one among equals). */
+OrientationReport
+orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+                const std::vector<double>& xyz,
+                const std::vector<std::int8_t>& hints);
+
 /** As orientTriangles, but a non-orientable component (an open surface with a
  * Moebius-like loop) is made orientable: every orientation-reversing loop crosses an
  * edge where the propagated orientations disagree, so one triangle at each such edge
  * (the one later in the input order) is removed, and the rest oriented again. The
- * report's conflicts is then 0 and removed lists what went. */
+ * report's conflicts is then 0 and removed lists what went. With \a hints (see
+ * orientTriangles) both the hinted and the plain orientation are cut, and the one that
+ * removes fewer triangles is returned (the plain one among equals). */
 OrientationReport
 orientTrianglesCuttingSeams(std::vector<std::array<std::uint32_t, 3>>& triangles,
-                            const std::vector<double>& xyz);
+                            const std::vector<double>& xyz,
+                            const std::vector<std::int8_t>& hints = {});
 
 } // namespace pcl_ufm

@@ -263,11 +263,13 @@ runPipeline(const PointView& points,
   std::vector<std::uint8_t> in_mesh(table.triangleCount(), 0);
   for (const std::uint32_t t : matching.fullyMatchedTriangles())
     in_mesh[t] = 1;
+  // Outward sides known from the volumetric step (empty: none), for the orientation.
+  std::vector<std::int8_t> outward;
   if (parameters.close_holes) {
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
-    const VolumetricReport volume =
-        closeLargeRegionsByVolume(table, usable.xyz, matching.indices(), in_mesh);
+    const VolumetricReport volume = closeLargeRegionsByVolume(
+        table, usable.xyz, matching.indices(), in_mesh, outward);
     const ClosingReport closing = closeHoles(
         table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
     if (progress.cancelled())
@@ -296,14 +298,18 @@ runPipeline(const PointView& points,
     return cancelled();
   triangles.clear();
   std::vector<std::uint32_t> mesh_triangles;
+  std::vector<std::int8_t> hints;
   for (std::size_t t = 0; t < in_mesh.size(); ++t)
     if (in_mesh[t]) {
       mesh_triangles.push_back(static_cast<std::uint32_t>(t));
       triangles.push_back({table.corners[3 * t], table.corners[3 * t + 1],
                            table.corners[3 * t + 2]});
+      if (!outward.empty())
+        hints.push_back(outward[t]);
     }
+  std::vector<std::int8_t>().swap(outward);
   const OrientationReport orientation =
-      orientTrianglesCuttingSeams(triangles, usable.xyz);
+      orientTrianglesCuttingSeams(triangles, usable.xyz, hints);
   for (const std::size_t position : orientation.removed)
     in_mesh[mesh_triangles[position]] = 0;
   statistics.seam_removed_triangles = orientation.removed.size();

@@ -164,6 +164,127 @@ dentToEveryPoint(const TriangleTable& table,
   }
 }
 
+/** The tetrahedron \a name's four faces (the first is its named face) and its corner
+ * opposite each. */
+void
+cellFaces(const TriangleTable& table,
+          std::uint32_t name,
+          std::uint32_t faces[4],
+          std::uint32_t corners[4])
+{
+  const std::uint32_t g = name / 2;
+  const std::uint32_t* c = &table.corners[3 * g];
+  const std::uint32_t d = table.opposite[name];
+  // Face k is the one opposite corners[k].
+  corners[0] = d;
+  corners[1] = c[0];
+  corners[2] = c[1];
+  corners[3] = c[2];
+  faces[0] = g;
+  // d is above c[2] (the name's rule), so each face's corners are already ascending.
+  faces[1] = findTriangle(table, c[1], c[2], d);
+  faces[2] = findTriangle(table, c[0], c[2], d);
+  faces[3] = findTriangle(table, c[0], c[1], d);
+}
+
+/** Single tetrahedron flips that make the interface manifold at more points. At a large
+ * point every tetrahedron is a node, so the mesh fan there is exactly the faces between
+ * the labels; where it is not one closed fan (several sheets meeting, an edge on four
+ * faces, a point off the surface), each of the point's tetrahedra is tried on the other
+ * label, and the flip that makes the most of its four corners closed discs is taken if
+ * it makes more of them than before (fewer matched faces touched among equals; the
+ * lowest node first). Each flip adds at least one closed disc, so this ends. Faces with
+ * no large corner are left as they are. Deterministic (points in order, then a queue).
+ * Returns the number of flips. */
+std::size_t
+makeInterfaceManifold(const TriangleTable& table,
+                      const MatchingIndices& indices,
+                      const std::vector<std::uint8_t>& large,
+                      const std::vector<std::uint32_t>& node,
+                      const std::vector<std::uint32_t>& node_names,
+                      std::vector<std::uint8_t>& outside,
+                      std::vector<std::uint8_t>& in_mesh)
+{
+  const std::uint32_t n = table.vertex_count;
+  std::vector<std::uint32_t> queue;
+  std::vector<std::uint8_t> queued(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (large[v] && !isClosedDisc(table, in_mesh, v)) {
+      queue.push_back(v);
+      queued[v] = 1;
+    }
+  std::size_t flips = 0;
+  std::vector<std::uint32_t> cells;
+  const auto toggle = [&](std::uint32_t x) {
+    std::uint32_t faces[4], corners[4];
+    cellFaces(table, node_names[x], faces, corners);
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t* c = &table.corners[3 * faces[k]];
+      if (large[c[0]] || large[c[1]] || large[c[2]])
+        in_mesh[faces[k]] ^= 1;
+    }
+    outside[x] ^= 1;
+  };
+  const auto discs = [&](std::uint32_t x) {
+    std::uint32_t faces[4], corners[4];
+    cellFaces(table, node_names[x], faces, corners);
+    int count = 0;
+    for (int k = 0; k < 4; ++k)
+      count += isClosedDisc(table, in_mesh, corners[k]) ? 1 : 0;
+    return count;
+  };
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t v = queue[head];
+    queued[v] = 0;
+    if (isClosedDisc(table, in_mesh, v))
+      continue;
+    cells.clear();
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
+        if (name != kNone && node[name] != kNone)
+          cells.push_back(node[name]);
+      }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    std::uint32_t best = kNone;
+    int best_gain = 0;
+    int best_matched = 0;
+    for (const std::uint32_t x : cells) {
+      const int before = discs(x);
+      toggle(x);
+      const int gain = discs(x) - before;
+      toggle(x);
+      if (gain <= 0)
+        continue;
+      std::uint32_t faces[4], corners[4];
+      cellFaces(table, node_names[x], faces, corners);
+      int matched = 0;
+      for (int k = 0; k < 4; ++k)
+        matched += indices.absolute(faces[k]) == 3 ? 1 : 0;
+      if (gain > best_gain || (gain == best_gain && matched < best_matched)) {
+        best = x;
+        best_gain = gain;
+        best_matched = matched;
+      }
+    }
+    if (best == kNone)
+      continue;
+    toggle(best);
+    ++flips;
+    std::uint32_t faces[4], corners[4];
+    cellFaces(table, node_names[best], faces, corners);
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t w = corners[k];
+      if (large[w] && !queued[w] && !isClosedDisc(table, in_mesh, w)) {
+        queue.push_back(w);
+        queued[w] = 1;
+      }
+    }
+  }
+  return flips;
+}
+
 } // namespace
 
 VolumetricReport
@@ -171,8 +292,10 @@ closeLargeRegionsByVolume(const TriangleTable& table,
                           const std::vector<double>& xyz,
                           const MatchingIndices& indices,
                           std::vector<std::uint8_t>& in_mesh,
+                          std::vector<std::int8_t>& outward,
                           std::size_t min_region_points)
 {
+  outward.clear();
   VolumetricReport report;
   const std::uint32_t n = table.vertex_count;
   const std::size_t triangle_count = table.triangleCount();
@@ -230,6 +353,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   std::size_t nodes = 0;
   std::vector<std::uint8_t> large(n, 0);
   std::vector<std::uint32_t> named;
+  std::vector<std::uint32_t> node_names; // per node: its tetrahedron's name
   for (const std::vector<std::uint32_t>& cluster : clusters) {
     named.clear();
     for (const std::uint32_t v : cluster)
@@ -239,6 +363,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
           if (name != kNone && node[name] == kNone) {
             node[name] = static_cast<std::uint32_t>(nodes++);
             named.push_back(name);
+            node_names.push_back(name);
           }
         }
     if (nodes > budget) {
@@ -246,6 +371,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       for (const std::uint32_t name : named)
         node[name] = kNone;
       nodes -= named.size();
+      node_names.resize(nodes);
       report.skipped_regions = clusters.size() - report.regions;
       break;
     }
@@ -407,6 +533,30 @@ closeLargeRegionsByVolume(const TriangleTable& table,
     if (!now && in_mesh[t])
       ++report.removed_triangles;
     in_mesh[t] = now;
+  }
+  report.repair_flips =
+      makeInterfaceManifold(table, indices, large, node, node_names, outside, in_mesh);
+
+  // Outward sides for the final orientation: the labels' at the faces between them, the
+  // matched surface's elsewhere.
+  outward = std::move(facing);
+  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
+    const std::uint32_t t = band_triangles[i];
+    const std::uint32_t* c = &table.corners[3 * t];
+    if (!in_mesh[t] || !(large[c[0]] || large[c[1]] || large[c[2]]))
+      continue;
+    const std::uint32_t a = side_nodes[2 * i];
+    const int outer = a == kNone || outside[a] ? 0 : 1;
+    // The side whose opposite vertex the ascending corners' normal sees.
+    const std::uint32_t d = table.opposite[2 * t + outer];
+    const std::uint32_t e = table.opposite[2 * t + 1 - outer];
+    const double* p0 = &xyz[3 * std::size_t(c[0])];
+    const double* p1 = &xyz[3 * std::size_t(c[1])];
+    const double* p2 = &xyz[3 * std::size_t(c[2])];
+    const double o = d != kNoOppositeVertex
+                         ? orientation(p0, p1, p2, &xyz[3 * std::size_t(d)])
+                         : -orientation(p0, p1, p2, &xyz[3 * std::size_t(e)]);
+    outward[t] = o > 0.0 ? 1 : o < 0.0 ? -1 : 0;
   }
   return report;
 }

@@ -17,6 +17,7 @@ struct VolumetricReport {
   std::size_t cells = 0;             ///< Delaunay tetrahedra labelled inside or outside
   std::size_t added_triangles = 0;   ///< into the mesh at those points
   std::size_t removed_triangles = 0; ///< from the mesh at those points
+  std::size_t repair_flips = 0;      ///< tetrahedra relabelled to make the interface manifold
 };
 
 /** Clusters of open points (not a closed disc, or on a small component) with at least
@@ -34,12 +35,17 @@ constexpr std::size_t kVolumetricRegionPoints = 200;
  * of Delaunay faces, which the exact closing makes manifold afterwards. Regions are
  * taken smallest first while the tetrahedra stay within a memory bound (8 per point of
  * the cloud, 2 million + 2 per point on large clouds); the rest are left as they are. Needs the
- * table's opposite vertices; does nothing without them. Deterministic. */
+ * table's opposite vertices; does nothing without them. Deterministic.
+ * \a outward gets, per triangle of the table, its outward side where known (+1: the
+ * normal of its ascending corners, -1: the other, 0: unknown): from the labels at the
+ * faces between them, from the matched surface's orientation elsewhere; it is left
+ * empty when no region was labelled. */
 VolumetricReport
 closeLargeRegionsByVolume(const TriangleTable& table,
                           const std::vector<double>& xyz,
                           const MatchingIndices& indices,
                           std::vector<std::uint8_t>& in_mesh,
+                          std::vector<std::int8_t>& outward,
                           std::size_t min_region_points = kVolumetricRegionPoints);
 
 /** Removes triangles from every edge in more than two mesh triangles until it has two:

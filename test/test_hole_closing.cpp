@@ -2,6 +2,7 @@
 // Closing on meshes with known holes, and tiny clouds that only closing can finish.
 #include "delaunay_backend.h"
 #include "hole_closing.h"
+#include "orientation.h"
 #include "test_support.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
@@ -140,9 +141,11 @@ TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
     mesh.removeTrianglesAt(by_distance[i].second);
   ASSERT_FALSE(mesh.topology().watertight);
 
+  std::vector<std::int8_t> outward;
   const auto volume = pcl_ufm::closeLargeRegionsByVolume(
-      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh);
+      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh, outward);
   EXPECT_EQ(volume.regions, 1u);
+  ASSERT_EQ(outward.size(), mesh.in_mesh.size());
   EXPECT_GE(volume.points, 300u);
   EXPECT_GT(volume.cells, 0u);
   EXPECT_GT(volume.added_triangles, 0u);
@@ -172,6 +175,32 @@ TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
   EXPECT_EQ(topology.genus, 0);
   EXPECT_EQ(topology.unused_vertices, 0u);
   EXPECT_EQ(topology.faces, 2u * 2000u - 4u);
+
+  // The outward sides the step reports orient the closed mesh without a conflict, and
+  // outward: positive enclosed volume.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::int8_t> hints;
+  std::size_t hinted = 0;
+  for (std::size_t f = 0; f < mesh.in_mesh.size(); ++f)
+    if (mesh.in_mesh[f]) {
+      triangles.push_back({mesh.table.corners[3 * f], mesh.table.corners[3 * f + 1],
+                           mesh.table.corners[3 * f + 2]});
+      hints.push_back(outward[f]);
+      hinted += outward[f] != 0 ? 1 : 0;
+    }
+  EXPECT_GT(hinted, triangles.size() / 2);
+  const auto orientation = pcl_ufm::orientTriangles(triangles, mesh.xyz, hints);
+  EXPECT_EQ(orientation.conflicts, 0u);
+  EXPECT_EQ(orientation.components, 1u);
+  double volume6 = 0.0;
+  for (const auto& t : triangles) {
+    const double* a = &mesh.xyz[3 * t[0]];
+    const double* b = &mesh.xyz[3 * t[1]];
+    const double* c = &mesh.xyz[3 * t[2]];
+    volume6 += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+               a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  EXPECT_GT(volume6, 0.0);
 }
 
 TEST(VolumetricClosing, SmallHolesAreLeftToTheExactClosing)
@@ -180,10 +209,12 @@ TEST(VolumetricClosing, SmallHolesAreLeftToTheExactClosing)
   for (const std::uint32_t v : {10u, 700u, 1400u})
     mesh.removeTrianglesAt(v);
   const auto before = mesh.in_mesh;
+  std::vector<std::int8_t> outward;
   const auto volume = pcl_ufm::closeLargeRegionsByVolume(
-      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh);
+      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh, outward);
   EXPECT_EQ(volume.regions, 0u);
   EXPECT_EQ(mesh.in_mesh, before);
+  EXPECT_TRUE(outward.empty());
 }
 
 } // namespace

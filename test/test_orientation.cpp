@@ -80,16 +80,10 @@ TEST(Orientation, MoebiusStripIsCutToBeOrientable)
   EXPECT_EQ(topology.non_manifold_edges, 0u);
 }
 
-TEST(Orientation, ClosedSurfaceFacesOutward)
+/** Six times the signed volume enclosed by \a triangles. */
+double
+signedVolume(const Triangles& triangles, const std::vector<double>& xyz)
 {
-  // Octahedron with every face inward.
-  const std::vector<double> xyz = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
-  Triangles triangles = {{0, 4, 2}, {2, 4, 1}, {1, 4, 3}, {3, 4, 0},
-                         {0, 2, 5}, {2, 1, 5}, {1, 3, 5}, {3, 0, 5}};
-  for (auto& t : triangles)
-    std::swap(t[1], t[2]);
-  std::swap(triangles[3][0], triangles[3][1]); // and one inconsistent
-  pcl_ufm::orientTrianglesCuttingSeams(triangles, xyz);
   double volume = 0.0;
   for (const auto& t : triangles) {
     const double* a = &xyz[3 * t[0]];
@@ -98,8 +92,82 @@ TEST(Orientation, ClosedSurfaceFacesOutward)
     volume += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
               a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
-  EXPECT_GT(volume, 0.0);
+  return volume;
+}
+
+const std::vector<double> kOctahedron = {1, 0, 0, -1, 0, 0, 0, 1, 0,
+                                         0, -1, 0, 0, 0, 1, 0, 0, -1};
+
+/** The octahedron's faces, every one inward. */
+Triangles
+inwardOctahedron()
+{
+  return {{0, 4, 2}, {2, 4, 1}, {1, 4, 3}, {3, 4, 0},
+          {0, 2, 5}, {2, 1, 5}, {1, 3, 5}, {3, 0, 5}};
+}
+
+TEST(Orientation, ClosedSurfaceFacesOutward)
+{
+  Triangles triangles = inwardOctahedron();
+  ASSERT_LT(signedVolume(triangles, kOctahedron), 0.0);
+  std::swap(triangles[3][0], triangles[3][1]); // and one inconsistent
+  pcl_ufm::orientTrianglesCuttingSeams(triangles, kOctahedron);
+  EXPECT_GT(signedVolume(triangles, kOctahedron), 0.0);
   EXPECT_EQ(topologyOf(triangles, 6).inconsistently_oriented_edges, 0u);
+}
+
+TEST(Orientation, HintsDecideTheSideAndTheRestFollows)
+{
+  // One hint, on a face given inward, saying "as given": the whole surface follows it
+  // inward, against the signed-volume rule; the opposite hint turns it outward.
+  for (const std::int8_t hint : {std::int8_t(1), std::int8_t(-1)}) {
+    Triangles triangles = inwardOctahedron();
+    std::swap(triangles[5][0], triangles[5][1]); // one face not like the others
+    const std::array<std::uint32_t, 3> hinted = triangles[2];
+    std::vector<std::int8_t> hints(triangles.size(), 0);
+    hints[2] = hint;
+    const auto report = pcl_ufm::orientTriangles(triangles, kOctahedron, hints);
+    EXPECT_EQ(report.conflicts, 0u);
+    EXPECT_EQ(report.components, 1u);
+    EXPECT_EQ(triangles[2] == hinted, hint > 0);
+    EXPECT_EQ(signedVolume(triangles, kOctahedron) > 0.0, hint < 0);
+    EXPECT_NE(signedVolume(triangles, kOctahedron), 0.0);
+    EXPECT_EQ(topologyOf(triangles, 6).inconsistently_oriented_edges, 0u);
+  }
+}
+
+TEST(Orientation, DisagreeingHintsAreConflictsAndTheCutKeepsTheCheaperOrientation)
+{
+  // Two neighbouring faces hinted to opposite sides of a closed, orientable surface:
+  // the hinted orientation conflicts, so the cut keeps the plain one, removing nothing.
+  Triangles triangles = inwardOctahedron();
+  std::vector<std::int8_t> hints(triangles.size(), 0);
+  hints[0] = 1;
+  hints[1] = -1; // faces 0 and 1 share the edge 2-4
+  Triangles hinted = triangles;
+  const auto conflicting = pcl_ufm::orientTriangles(hinted, kOctahedron, hints);
+  EXPECT_GE(conflicting.conflicts, 1u);
+  const auto report = pcl_ufm::orientTrianglesCuttingSeams(triangles, kOctahedron, hints);
+  EXPECT_TRUE(report.removed.empty());
+  EXPECT_EQ(report.conflicts, 0u);
+  EXPECT_GT(signedVolume(triangles, kOctahedron), 0.0);
+}
+
+TEST(Orientation, HintedCutRemovesTheUnhintedTriangleAtAConflict)
+{
+  // A Moebius strip must lose a triangle. Hinted as built (consistent along the strip,
+  // reversed across the twist, between the last triangle and the first), but with the
+  // first unhinted: the first follows its other neighbour and is the one cut, though
+  // it is the earlier of the two at the conflicting edge.
+  Triangles triangles;
+  std::vector<double> xyz;
+  band(24, true, triangles, xyz);
+  std::vector<std::int8_t> hints(triangles.size(), 1);
+  hints[0] = 0;
+  const auto report = pcl_ufm::orientTriangles(triangles, xyz, hints);
+  EXPECT_EQ(report.conflicts, 1u);
+  ASSERT_EQ(report.removed.size(), 1u);
+  EXPECT_EQ(report.removed[0], 0u);
 }
 
 } // namespace
