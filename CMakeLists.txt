@@ -74,6 +74,8 @@ add_library(pcl_ufm_core OBJECT
   src/hole_closing.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
+  src/delaunay_cells.cpp
+  src/interface_repair.cpp
   src/min_cut.cpp
   src/memory_guard.cpp
   src/progress.cpp

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "volumetric_closing.h"
 
+#include "delaunay_cells.h"
 #include "gabriel_test.h"
 #include "hole_closing.h"
+#include "interface_repair.h"
 #include "min_cut.h"
 #include "orientation.h"
 
@@ -15,7 +17,7 @@ namespace pcl_ufm {
 
 namespace {
 
-constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr std::uint32_t kNone = kNoCell;
 /** A tetrahedron that is not a node of the cut graph. */
 constexpr std::uint32_t kBeyond = 0xfffffffeu;
 /** Cut-graph nodes (tetrahedra) allowed: kVolumetricCellsPerPoint per point of the
@@ -33,45 +35,6 @@ constexpr double kLargestFaceCost = 1.0e4;
 /** Components with fewer triangles than 1 / kReliableComponentRatio of the largest one
  * do not tell inside from outside (their outward side is a guess). */
 constexpr std::size_t kReliableComponentRatio = 100;
-
-/** The triangle with ascending corners a < b < c, or kNone: triangles are numbered in
- * lexicographic order, so a's list is sorted by corners. */
-std::uint32_t
-findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c)
-{
-  const std::uint32_t* begin = &table.vertex_triangles[table.vertex_offsets[a]];
-  const std::uint32_t* end = &table.vertex_triangles[table.vertex_offsets[a + 1]];
-  const std::array<std::uint32_t, 3> key{a, b, c};
-  const auto corners = [&table](std::uint32_t t) {
-    return std::array<std::uint32_t, 3>{
-        table.corners[3 * t], table.corners[3 * t + 1], table.corners[3 * t + 2]};
-  };
-  const std::uint32_t* found = std::lower_bound(
-      begin, end, key, [&](std::uint32_t t, const std::array<std::uint32_t, 3>& k) {
-        return corners(t) < k;
-      });
-  return found != end && corners(*found) == key ? *found : kNone;
-}
-
-/** A tetrahedron's name: 2g + s for its face g of its three lowest corners and the side
- * s of g it lies on (the side whose opposite vertex is its highest corner). Side s of
- * triangle t is the tetrahedron of t and opposite[2t + s]; kNone for the infinite one. */
-std::uint32_t
-cellName(const TriangleTable& table, std::uint32_t t, int s)
-{
-  const std::uint32_t d = table.opposite[2 * t + s];
-  if (d == kNoOppositeVertex)
-    return kNone;
-  const std::uint32_t* c = &table.corners[3 * t];
-  if (d > c[2])
-    return 2 * t + static_cast<std::uint32_t>(s);
-  std::uint32_t q[3] = {c[0], c[1], d};
-  std::sort(q, q + 3);
-  const std::uint32_t g = findTriangle(table, q[0], q[1], q[2]);
-  if (g == kNone)
-    return kNone; // cannot happen in a triangulation
-  return table.opposite[2 * g] == c[2] ? 2 * g : 2 * g + 1;
-}
 
 double
 orientation(const double* p, const double* q, const double* r, const double* d)
@@ -162,127 +125,6 @@ dentToEveryPoint(const TriangleTable& table,
     if (best != kNone)
       outside[best] = other;
   }
-}
-
-/** The tetrahedron \a name's four faces (the first is its named face) and its corner
- * opposite each. */
-void
-cellFaces(const TriangleTable& table,
-          std::uint32_t name,
-          std::uint32_t faces[4],
-          std::uint32_t corners[4])
-{
-  const std::uint32_t g = name / 2;
-  const std::uint32_t* c = &table.corners[3 * g];
-  const std::uint32_t d = table.opposite[name];
-  // Face k is the one opposite corners[k].
-  corners[0] = d;
-  corners[1] = c[0];
-  corners[2] = c[1];
-  corners[3] = c[2];
-  faces[0] = g;
-  // d is above c[2] (the name's rule), so each face's corners are already ascending.
-  faces[1] = findTriangle(table, c[1], c[2], d);
-  faces[2] = findTriangle(table, c[0], c[2], d);
-  faces[3] = findTriangle(table, c[0], c[1], d);
-}
-
-/** Single tetrahedron flips that make the interface manifold at more points. At a large
- * point every tetrahedron is a node, so the mesh fan there is exactly the faces between
- * the labels; where it is not one closed fan (several sheets meeting, an edge on four
- * faces, a point off the surface), each of the point's tetrahedra is tried on the other
- * label, and the flip that makes the most of its four corners closed discs is taken if
- * it makes more of them than before (fewer matched faces touched among equals; the
- * lowest node first). Each flip adds at least one closed disc, so this ends. Faces with
- * no large corner are left as they are. Deterministic (points in order, then a queue).
- * Returns the number of flips. */
-std::size_t
-makeInterfaceManifold(const TriangleTable& table,
-                      const MatchingIndices& indices,
-                      const std::vector<std::uint8_t>& large,
-                      const std::vector<std::uint32_t>& node,
-                      const std::vector<std::uint32_t>& node_names,
-                      std::vector<std::uint8_t>& outside,
-                      std::vector<std::uint8_t>& in_mesh)
-{
-  const std::uint32_t n = table.vertex_count;
-  std::vector<std::uint32_t> queue;
-  std::vector<std::uint8_t> queued(n, 0);
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (large[v] && !isClosedDisc(table, in_mesh, v)) {
-      queue.push_back(v);
-      queued[v] = 1;
-    }
-  std::size_t flips = 0;
-  std::vector<std::uint32_t> cells;
-  const auto toggle = [&](std::uint32_t x) {
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[x], faces, corners);
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t* c = &table.corners[3 * faces[k]];
-      if (large[c[0]] || large[c[1]] || large[c[2]])
-        in_mesh[faces[k]] ^= 1;
-    }
-    outside[x] ^= 1;
-  };
-  const auto discs = [&](std::uint32_t x) {
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[x], faces, corners);
-    int count = 0;
-    for (int k = 0; k < 4; ++k)
-      count += isClosedDisc(table, in_mesh, corners[k]) ? 1 : 0;
-    return count;
-  };
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t v = queue[head];
-    queued[v] = 0;
-    if (isClosedDisc(table, in_mesh, v))
-      continue;
-    cells.clear();
-    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
-        if (name != kNone && node[name] != kNone)
-          cells.push_back(node[name]);
-      }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    std::uint32_t best = kNone;
-    int best_gain = 0;
-    int best_matched = 0;
-    for (const std::uint32_t x : cells) {
-      const int before = discs(x);
-      toggle(x);
-      const int gain = discs(x) - before;
-      toggle(x);
-      if (gain <= 0)
-        continue;
-      std::uint32_t faces[4], corners[4];
-      cellFaces(table, node_names[x], faces, corners);
-      int matched = 0;
-      for (int k = 0; k < 4; ++k)
-        matched += indices.absolute(faces[k]) == 3 ? 1 : 0;
-      if (gain > best_gain || (gain == best_gain && matched < best_matched)) {
-        best = x;
-        best_gain = gain;
-        best_matched = matched;
-      }
-    }
-    if (best == kNone)
-      continue;
-    toggle(best);
-    ++flips;
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[best], faces, corners);
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t w = corners[k];
-      if (large[w] && !queued[w] && !isClosedDisc(table, in_mesh, w)) {
-        queue.push_back(w);
-        queued[w] = 1;
-      }
-    }
-  }
-  return flips;
 }
 
 } // namespace

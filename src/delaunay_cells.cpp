@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "delaunay_cells.h"
+
+#include "gabriel_test.h"
+
+#include <algorithm>
+#include <array>
+
+namespace pcl_ufm {
+
+// Triangles are numbered in lexicographic order, so a's list is sorted by corners.
+std::uint32_t
+findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  const std::uint32_t* begin = &table.vertex_triangles[table.vertex_offsets[a]];
+  const std::uint32_t* end = &table.vertex_triangles[table.vertex_offsets[a + 1]];
+  const std::array<std::uint32_t, 3> key{a, b, c};
+  const auto corners = [&table](std::uint32_t t) {
+    return std::array<std::uint32_t, 3>{
+        table.corners[3 * t], table.corners[3 * t + 1], table.corners[3 * t + 2]};
+  };
+  const std::uint32_t* found = std::lower_bound(
+      begin, end, key, [&](std::uint32_t t, const std::array<std::uint32_t, 3>& k) {
+        return corners(t) < k;
+      });
+  return found != end && corners(*found) == key ? *found : kNoCell;
+}
+
+std::uint32_t
+cellName(const TriangleTable& table, std::uint32_t t, int s)
+{
+  const std::uint32_t d = table.opposite[2 * t + s];
+  if (d == kNoOppositeVertex)
+    return kNoCell;
+  const std::uint32_t* c = &table.corners[3 * t];
+  if (d > c[2])
+    return 2 * t + static_cast<std::uint32_t>(s);
+  std::uint32_t q[3] = {c[0], c[1], d};
+  std::sort(q, q + 3);
+  const std::uint32_t g = findTriangle(table, q[0], q[1], q[2]);
+  if (g == kNoCell)
+    return kNoCell; // cannot happen in a triangulation
+  return table.opposite[2 * g] == c[2] ? 2 * g : 2 * g + 1;
+}
+
+void
+cellFaces(const TriangleTable& table,
+          std::uint32_t name,
+          std::uint32_t faces[4],
+          std::uint32_t corners[4])
+{
+  const std::uint32_t g = name / 2;
+  const std::uint32_t* c = &table.corners[3 * g];
+  const std::uint32_t d = table.opposite[name];
+  // Face k is the one opposite corners[k].
+  corners[0] = d;
+  corners[1] = c[0];
+  corners[2] = c[1];
+  corners[3] = c[2];
+  faces[0] = g;
+  // d is above c[2] (the name's rule), so each face's corners are already ascending.
+  faces[1] = findTriangle(table, c[1], c[2], d);
+  faces[2] = findTriangle(table, c[0], c[2], d);
+  faces[3] = findTriangle(table, c[0], c[1], d);
+}
+
+} // namespace pcl_ufm

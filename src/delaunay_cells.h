@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "triangle_table.h"
+
+#include <cstdint>
+
+namespace pcl_ufm {
+
+/** The tetrahedra of the Delaunay triangulation, named through the triangle table (no
+ * tetrahedron array is stored): tetrahedron 2g + s is the one on side s of its face g
+ * of its three lowest corners, the side whose opposite vertex (the table's
+ * opposite[2g + s]) is its highest corner. Needs the table's opposite vertices. */
+
+/** No such triangle or tetrahedron (for a cell: the infinite one). */
+constexpr std::uint32_t kNoCell = 0xffffffffu;
+
+/** The triangle with ascending corners a < b < c, or kNoCell. */
+std::uint32_t
+findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c);
+
+/** The name of the tetrahedron on side \a s of triangle \a t (the one of t and
+ * opposite[2t + s]), or kNoCell for the infinite one. */
+std::uint32_t
+cellName(const TriangleTable& table, std::uint32_t t, int s);
+
+/** The tetrahedron \a name's four faces (faces[0] the named one) and, for each, the
+ * corner opposite it. */
+void
+cellFaces(const TriangleTable& table,
+          std::uint32_t name,
+          std::uint32_t faces[4],
+          std::uint32_t corners[4]);
+
+} // namespace pcl_ufm
