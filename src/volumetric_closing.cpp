@@ -181,8 +181,10 @@ closeLargeRegionsByVolume(const TriangleTable& table,
     return report;
 
   // Nodes of the cut graph: the tetrahedra at the large regions' points, numbered in the
-  // order met (deterministic). Smaller regions first, while the nodes stay within the
-  // budget (memory: a region of half a million open points has millions of them).
+  // order met (deterministic). A region is its cluster grown by the points that share a
+  // mesh triangle with it, so that the relabelled zone meets the matched surface where
+  // that surface's fans are whole. Smaller regions first, while the nodes stay within
+  // the budget (memory: a region of half a million open points has millions of them).
   std::stable_sort(clusters.begin(),
                    clusters.end(),
                    [](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
@@ -194,33 +196,50 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   std::vector<std::uint32_t> node(2 * triangle_count, kNone);
   std::size_t nodes = 0;
   std::vector<std::uint8_t> large(n, 0);
-  std::vector<std::uint32_t> named;
+  std::vector<std::uint32_t> region;
   std::vector<std::uint32_t> node_names; // per node: its tetrahedron's name
   for (const std::vector<std::uint32_t>& cluster : clusters) {
-    named.clear();
+    region.clear();
+    for (const std::uint32_t v : cluster) {
+      large[v] = 1;
+      region.push_back(v);
+    }
     for (const std::uint32_t v : cluster)
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+        const std::uint32_t t = table.vertex_triangles[s];
+        if (!in_mesh[t])
+          continue;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = table.corners[3 * t + k];
+          if (!large[w]) {
+            large[w] = 1;
+            region.push_back(w);
+          }
+        }
+      }
+    const std::size_t nodes_before = nodes;
+    for (const std::uint32_t v : region)
       for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
         for (int side = 0; side < 2; ++side) {
           const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
           if (name != kNone && node[name] == kNone) {
             node[name] = static_cast<std::uint32_t>(nodes++);
-            named.push_back(name);
             node_names.push_back(name);
           }
         }
     if (nodes > budget) {
       // Over the budget: this region and the larger ones are left to the exact closing.
-      for (const std::uint32_t name : named)
-        node[name] = kNone;
-      nodes -= named.size();
+      for (std::size_t i = nodes_before; i < nodes; ++i)
+        node[node_names[i]] = kNone;
+      nodes = nodes_before;
       node_names.resize(nodes);
+      for (const std::uint32_t v : region)
+        large[v] = 0;
       report.skipped_regions = clusters.size() - report.regions;
       break;
     }
     ++report.regions;
     report.points += cluster.size();
-    for (const std::uint32_t v : cluster)
-      large[v] = 1;
   }
   if (report.regions == 0)
     return report;
@@ -322,6 +341,12 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
                                          : kLargestFaceCost;
       cost *= 1.0 - 0.25 * std::min<int>(indices.absolute(t), 2);
+      // A face at a closed point beyond the regions would break its fan: as costly as
+      // going against a matched triangle's side.
+      const std::uint32_t* c = &table.corners[3 * t];
+      for (int k = 0; k < 3; ++k)
+        if (!large[c[k]] && !open[c[k]])
+          cost = kMatchedSideWeight;
       const bool node_a = a < kBeyond, node_b = b < kBeyond;
       if (a == kNone && node_b)
         graph.addTerminal(b, cost, 0.0);
