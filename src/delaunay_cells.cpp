@@ -26,6 +26,23 @@ findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::
   return found != end && corners(*found) == key ? *found : kNoCell;
 }
 
+namespace {
+
+/** The triangle on edge \a e with corner \a d, or kNoCell: an edge has a handful. */
+std::uint32_t
+triangleOnEdge(const TriangleTable& table, std::uint32_t e, std::uint32_t d)
+{
+  for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i) {
+    const std::uint32_t t = table.edge_triangles[i];
+    const std::uint32_t* c = &table.corners[3 * t];
+    if (c[0] == d || c[1] == d || c[2] == d)
+      return t;
+  }
+  return kNoCell;
+}
+
+} // namespace
+
 std::uint32_t
 cellName(const TriangleTable& table, std::uint32_t t, int s)
 {
@@ -35,9 +52,8 @@ cellName(const TriangleTable& table, std::uint32_t t, int s)
   const std::uint32_t* c = &table.corners[3 * t];
   if (d > c[2])
     return 2 * t + static_cast<std::uint32_t>(s);
-  std::uint32_t q[3] = {c[0], c[1], d};
-  std::sort(q, q + 3);
-  const std::uint32_t g = findTriangle(table, q[0], q[1], q[2]);
+  // Its three lowest corners are c0, c1 and d: that face is on t's edge c0 c1.
+  const std::uint32_t g = triangleOnEdge(table, table.triangle_edges[3 * t], d);
   if (g == kNoCell)
     return kNoCell; // cannot happen in a triangulation
   return table.opposite[2 * g] == c[2] ? 2 * g : 2 * g + 1;
@@ -58,10 +74,9 @@ cellFaces(const TriangleTable& table,
   corners[2] = c[1];
   corners[3] = c[2];
   faces[0] = g;
-  // d is above c[2] (the name's rule), so each face's corners are already ascending.
-  faces[1] = findTriangle(table, c[1], c[2], d);
-  faces[2] = findTriangle(table, c[0], c[2], d);
-  faces[3] = findTriangle(table, c[0], c[1], d);
+  faces[1] = triangleOnEdge(table, table.triangle_edges[3 * g + 2], d); // c1 c2
+  faces[2] = triangleOnEdge(table, table.triangle_edges[3 * g + 1], d); // c0 c2
+  faces[3] = triangleOnEdge(table, table.triangle_edges[3 * g], d);     // c0 c1
 }
 
 } // namespace pcl_ufm

@@ -286,7 +286,7 @@ runPipeline(const PointView& points,
     statistics.largest_closing_region = closing.largest_region;
     statistics.volumetric_regions = volume.regions;
     statistics.volumetric_points = volume.points;
-    statistics.volumetric_skipped_regions = volume.skipped_regions;
+    statistics.volumetric_batches = volume.batches;
     statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles;
     statistics.closing_removed_triangles =
         volume.removed_triangles + closing.removed_triangles + crossing_removed;

@@ -20,13 +20,6 @@ namespace {
 constexpr std::uint32_t kNone = kNoCell;
 /** A tetrahedron that is not a node of the cut graph. */
 constexpr std::uint32_t kBeyond = 0xfffffffeu;
-/** Cut-graph nodes (tetrahedra) allowed: kVolumetricCellsPerPoint per point of the
- * cloud (more than the tetrahedra at a third of the points), but past
- * kVolumetricCellsBase only kVolumetricCellsPerPointBeyond more per point, so that a
- * million-point cloud stays within its memory (about 170 bytes a node). */
-constexpr std::size_t kVolumetricCellsPerPoint = 8;
-constexpr std::size_t kVolumetricCellsBase = 2000000;
-constexpr std::size_t kVolumetricCellsPerPointBeyond = 2;
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
  * costs (about 1 for a typical face). */
 constexpr double kMatchedSideWeight = 1000.0;
@@ -129,14 +122,351 @@ dentToEveryPoint(const TriangleTable& table,
 
 } // namespace
 
+namespace {
+
+/** Labels batches of region points one after the other, each seeing what the batches
+ * before it made of the mesh: their faces between the labels are surface with a known
+ * outward side, like the matched triangles. */
+class VolumeLabeller {
+ public:
+  VolumeLabeller(const TriangleTable& table,
+                 const std::vector<double>& xyz,
+                 const MatchingIndices& indices,
+                 std::vector<std::uint8_t>& in_mesh,
+                 std::vector<std::int8_t>& outward,
+                 std::vector<std::uint8_t>& open,
+                 double typical)
+  : table_(table)
+  , xyz_(xyz)
+  , indices_(indices)
+  , in_mesh_(in_mesh)
+  , outward_(outward)
+  , open_(open)
+  , typical_(typical)
+  , node_(2 * table.triangleCount(), kNone)
+  , large_(table.vertex_count, 0)
+  , band_(table.vertex_count, 0)
+  {}
+
+  /** Labels the tetrahedra at \a points (and at the points sharing a mesh triangle
+   * with them) and replaces the triangles there by the faces between the labels. */
+  void
+  label(const std::vector<std::uint32_t>& points, VolumetricReport& report);
+
+ private:
+  void
+  growRegion(const std::vector<std::uint32_t>& points);
+  void
+  collectBand();
+  void
+  buildAndSolve();
+  void
+  replaceTriangles(VolumetricReport& report);
+  void
+  reset();
+
+  const TriangleTable& table_;
+  const std::vector<double>& xyz_;
+  const MatchingIndices& indices_;
+  std::vector<std::uint8_t>& in_mesh_;
+  std::vector<std::int8_t>& outward_;
+  std::vector<std::uint8_t>& open_;
+  const double typical_;
+
+  std::vector<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNone
+  std::vector<std::uint8_t> large_;  ///< per point: in this batch's region
+  std::vector<std::uint8_t> band_;   ///< per point: in the region or next to it
+  std::vector<std::uint32_t> region_;
+  std::vector<std::uint32_t> band_points_;
+  std::vector<std::uint32_t> node_names_;     ///< per node: its tetrahedron's name
+  std::vector<std::uint32_t> band_triangles_; ///< each face at a band point once
+  std::vector<std::uint32_t> side_nodes_;     ///< per band triangle: its two nodes
+  std::vector<std::uint8_t> outside_;         ///< per node
+};
+
+void
+VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport& report)
+{
+  growRegion(points);
+  collectBand();
+  report.cells += node_names_.size();
+  buildAndSolve();
+  dentToEveryPoint(table_, large_, band_triangles_, side_nodes_, outside_);
+  replaceTriangles(report);
+  report.repair_flips += makeInterfaceManifold(
+      table_, indices_, large_, node_, node_names_, outside_, in_mesh_);
+  // Outward sides for the batches after this one and the final orientation: the
+  // labels' at the faces between them.
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+    const std::uint32_t t = band_triangles_[i];
+    const std::uint32_t* c = &table_.corners[3 * t];
+    if (!in_mesh_[t] || !(large_[c[0]] || large_[c[1]] || large_[c[2]]))
+      continue;
+    const std::uint32_t a = side_nodes_[2 * i];
+    const int outer = a == kNone || outside_[a] ? 0 : 1;
+    // The side whose opposite vertex the ascending corners' normal sees.
+    const std::uint32_t d = table_.opposite[2 * t + outer];
+    const std::uint32_t e = table_.opposite[2 * t + 1 - outer];
+    const double* p0 = &xyz_[3 * std::size_t(c[0])];
+    const double* p1 = &xyz_[3 * std::size_t(c[1])];
+    const double* p2 = &xyz_[3 * std::size_t(c[2])];
+    const double o = d != kNoOppositeVertex
+                         ? orientation(p0, p1, p2, &xyz_[3 * std::size_t(d)])
+                         : -orientation(p0, p1, p2, &xyz_[3 * std::size_t(e)]);
+    outward_[t] = o > 0.0 ? 1 : o < 0.0 ? -1 : 0;
+  }
+  for (const std::uint32_t v : band_points_)
+    open_[v] = isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
+  reset();
+}
+
+void
+VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
+{
+  // The region is the batch grown by the points that share a mesh triangle with it, so
+  // that the relabelled zone meets the surface around it where that surface's fans are
+  // whole. Its nodes are the tetrahedra at its points, numbered in the order met.
+  for (const std::uint32_t v : points) {
+    large_[v] = 1;
+    region_.push_back(v);
+  }
+  for (const std::uint32_t v : points)
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
+      const std::uint32_t t = table_.vertex_triangles[s];
+      if (!in_mesh_[t])
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t w = table_.corners[3 * t + k];
+        if (!large_[w]) {
+          large_[w] = 1;
+          region_.push_back(w);
+        }
+      }
+    }
+  for (const std::uint32_t v : region_)
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t name = cellName(table_, table_.vertex_triangles[s], side);
+        if (name != kNone && node_[name] == kNone) {
+          node_[name] = static_cast<std::uint32_t>(node_names_.size());
+          node_names_.push_back(name);
+        }
+      }
+}
+
+void
+VolumeLabeller::collectBand()
+{
+  // The band: the region's points and their Delaunay neighbours. A face at a region
+  // point has both its tetrahedra among the nodes; a face further out may have one
+  // outside them (kBeyond), and then only tells the node on its other side where the
+  // surface is.
+  for (const std::uint32_t v : region_) {
+    if (!band_[v]) {
+      band_[v] = 1;
+      band_points_.push_back(v);
+    }
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
+        if (!band_[w]) {
+          band_[w] = 1;
+          band_points_.push_back(w);
+        }
+      }
+  }
+  std::sort(band_points_.begin(), band_points_.end());
+  for (const std::uint32_t v : band_points_)
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
+      const std::uint32_t t = table_.vertex_triangles[s];
+      const std::uint32_t* c = &table_.corners[3 * t];
+      const std::uint32_t first_band = band_[c[0]] ? c[0] : band_[c[1]] ? c[1] : c[2];
+      if (first_band != v)
+        continue;
+      std::uint32_t sides[2];
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t name = cellName(table_, t, side);
+        sides[side] = name == kNone ? kNone : node_[name] == kNone ? kBeyond : node_[name];
+      }
+      if ((sides[0] == kBeyond || sides[0] == kNone) &&
+          (sides[1] == kBeyond || sides[1] == kNone))
+        continue;
+      band_triangles_.push_back(t);
+      side_nodes_.push_back(sides[0]);
+      side_nodes_.push_back(sides[1]);
+    }
+}
+
+void
+VolumeLabeller::buildAndSolve()
+{
+  const std::size_t nodes = node_names_.size();
+  MinCut graph(nodes);
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+    const std::uint32_t t = band_triangles_[i];
+    const std::uint32_t* c = &table_.corners[3 * t];
+    const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
+    if (!in_mesh_[t]) {
+      const double ratio = static_cast<double>(table_.size[t]) / typical_;
+      double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
+                                         : kLargestFaceCost;
+      cost *= 1.0 - 0.25 * std::min<int>(indices_.absolute(t), 2);
+      // A face at a closed point beyond the region would break its fan: as costly as
+      // going against a surface triangle's side.
+      for (int k = 0; k < 3; ++k)
+        if (!large_[c[k]] && !open_[c[k]])
+          cost = kMatchedSideWeight;
+      const bool node_a = a < kBeyond, node_b = b < kBeyond;
+      if (a == kNone && node_b)
+        graph.addTerminal(b, cost, 0.0);
+      else if (b == kNone && node_a)
+        graph.addTerminal(a, cost, 0.0);
+      else if (node_a && node_b)
+        graph.addEdge(a, b, cost, cost);
+    }
+    if (!in_mesh_[t] || outward_[t] == 0)
+      continue;
+    // Which side is in front: the one whose opposite vertex the outward normal sees.
+    int front = -1;
+    for (int side = 0; side < 2 && front < 0; ++side) {
+      const std::uint32_t d = table_.opposite[2 * t + side];
+      if (d == kNoOppositeVertex)
+        continue;
+      const double o = outward_[t] * orientation(&xyz_[3 * std::size_t(c[0])],
+                                                 &xyz_[3 * std::size_t(c[1])],
+                                                 &xyz_[3 * std::size_t(c[2])],
+                                                 &xyz_[3 * std::size_t(d)]);
+      front = o > 0.0 ? side : 1 - side;
+    }
+    if (front < 0)
+      continue;
+    const std::uint32_t outer = side_nodes_[2 * i + front];
+    const std::uint32_t inner = side_nodes_[2 * i + 1 - front];
+    if (outer < kBeyond)
+      graph.addTerminal(outer, kMatchedSideWeight, 0.0);
+    if (inner < kBeyond)
+      graph.addTerminal(inner, 0.0, kMatchedSideWeight);
+  }
+  graph.solve();
+  outside_.resize(nodes);
+  for (std::uint32_t i = 0; i < nodes; ++i)
+    outside_[i] = graph.onSourceSide(i) ? 1 : 0;
+}
+
+void
+VolumeLabeller::replaceTriangles(VolumetricReport& report)
+{
+  // The faces between the labels replace the triangles at the region's points.
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+    const std::uint32_t t = band_triangles_[i];
+    const std::uint32_t* c = &table_.corners[3 * t];
+    if (!large_[c[0]] && !large_[c[1]] && !large_[c[2]])
+      continue;
+    const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
+    const bool out_a = a == kNone || outside_[a];
+    const bool out_b = b == kNone || outside_[b];
+    const std::uint8_t now = out_a != out_b ? 1 : 0;
+    if (now && !in_mesh_[t])
+      ++report.added_triangles;
+    if (!now && in_mesh_[t])
+      ++report.removed_triangles;
+    in_mesh_[t] = now;
+  }
+}
+
+void
+VolumeLabeller::reset()
+{
+  for (const std::uint32_t name : node_names_)
+    node_[name] = kNone;
+  for (const std::uint32_t v : region_)
+    large_[v] = 0;
+  for (const std::uint32_t v : band_points_)
+    band_[v] = 0;
+  region_.clear();
+  band_points_.clear();
+  node_names_.clear();
+  band_triangles_.clear();
+  side_nodes_.clear();
+  outside_.clear();
+}
+
+/** Cuts \a points (a range of them) into pieces of at most \a batch_points at
+ * the median of their longest extent, recursively: pieces compact in space (Delaunay
+ * neighbours are not: a noisy region's edges cross the object). */
+void
+splitInSpace(const std::vector<double>& xyz,
+             std::vector<std::uint32_t>::iterator begin,
+             std::vector<std::uint32_t>::iterator end,
+             std::size_t batch_points,
+             std::vector<std::vector<std::uint32_t>>& pieces)
+{
+  const std::size_t count = static_cast<std::size_t>(end - begin);
+  if (count <= batch_points) {
+    pieces.emplace_back(begin, end);
+    return;
+  }
+  double low[3], high[3];
+  for (int c = 0; c < 3; ++c) {
+    low[c] = std::numeric_limits<double>::infinity();
+    high[c] = -low[c];
+  }
+  for (auto it = begin; it != end; ++it)
+    for (int c = 0; c < 3; ++c) {
+      low[c] = std::min(low[c], xyz[3 * std::size_t(*it) + c]);
+      high[c] = std::max(high[c], xyz[3 * std::size_t(*it) + c]);
+    }
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (high[c] - low[c] > high[axis] - low[axis])
+      axis = c;
+  const auto middle = begin + static_cast<std::ptrdiff_t>(count / 2);
+  std::nth_element(begin, middle, end, [&xyz, axis](std::uint32_t a, std::uint32_t b) {
+    const double pa = xyz[3 * std::size_t(a) + axis], pb = xyz[3 * std::size_t(b) + axis];
+    return pa != pb ? pa < pb : a < b;
+  });
+  splitInSpace(xyz, begin, middle, batch_points, pieces);
+  splitInSpace(xyz, middle, end, batch_points, pieces);
+}
+
+/** The clusters (ascending size) cut into batches of about \a batch_points points:
+ * small clusters together, large ones in pieces compact in space. */
+std::vector<std::vector<std::uint32_t>>
+batchesOf(const std::vector<double>& xyz,
+          std::vector<std::vector<std::uint32_t>>& clusters,
+          std::size_t batch_points)
+{
+  std::vector<std::vector<std::uint32_t>> batches;
+  std::vector<std::uint32_t> current;
+  for (std::vector<std::uint32_t>& cluster : clusters) {
+    if (cluster.size() > batch_points) {
+      std::sort(cluster.begin(), cluster.end());
+      splitInSpace(xyz, cluster.begin(), cluster.end(), batch_points, batches);
+      continue;
+    }
+    current.insert(current.end(), cluster.begin(), cluster.end());
+    if (current.size() >= batch_points) {
+      batches.push_back(std::move(current));
+      current.clear();
+    }
+  }
+  if (!current.empty())
+    batches.push_back(std::move(current));
+  return batches;
+}
+
+} // namespace
+
 VolumetricReport
 closeLargeRegionsByVolume(const TriangleTable& table,
                           const std::vector<double>& xyz,
                           const MatchingIndices& indices,
                           std::vector<std::uint8_t>& in_mesh,
                           std::vector<std::int8_t>& outward,
-                          std::size_t min_region_points)
+                          std::size_t min_region_points,
+                          std::size_t batch_points)
 {
+  batch_points = std::max<std::size_t>(batch_points, 1);
   outward.clear();
   VolumetricReport report;
   const std::uint32_t n = table.vertex_count;
@@ -179,82 +509,36 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   }
   if (clusters.empty())
     return report;
+  // The typical face: median size of the matched triangles.
+  double typical = 0.0;
+  {
+    std::vector<float> sizes;
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      if (in_mesh[t] && std::isfinite(table.size[t]))
+        sizes.push_back(table.size[t]);
+    if (sizes.empty())
+      for (std::size_t t = 0; t < triangle_count; ++t)
+        if (std::isfinite(table.size[t]))
+          sizes.push_back(table.size[t]);
+    if (sizes.empty())
+      return report;
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    typical = sizes[sizes.size() / 2];
+  }
+  if (!(typical > 0.0))
+    return report;
 
-  // Nodes of the cut graph: the tetrahedra at the large regions' points, numbered in the
-  // order met (deterministic). A region is its cluster grown by the points that share a
-  // mesh triangle with it, so that the relabelled zone meets the matched surface where
-  // that surface's fans are whole. Smaller regions first, while the nodes stay within
-  // the budget (memory: a region of half a million open points has millions of them).
   std::stable_sort(clusters.begin(),
                    clusters.end(),
                    [](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
                      return a.size() < b.size();
                    });
-  const std::size_t budget =
-      std::min(kVolumetricCellsPerPoint * std::size_t(n),
-               kVolumetricCellsBase + kVolumetricCellsPerPointBeyond * std::size_t(n));
-  std::vector<std::uint32_t> node(2 * triangle_count, kNone);
-  std::size_t nodes = 0;
-  std::vector<std::uint8_t> large(n, 0);
-  std::vector<std::uint32_t> region;
-  std::vector<std::uint32_t> node_names; // per node: its tetrahedron's name
-  for (const std::vector<std::uint32_t>& cluster : clusters) {
-    region.clear();
-    for (const std::uint32_t v : cluster) {
-      large[v] = 1;
-      region.push_back(v);
-    }
-    for (const std::uint32_t v : cluster)
-      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
-        const std::uint32_t t = table.vertex_triangles[s];
-        if (!in_mesh[t])
-          continue;
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t w = table.corners[3 * t + k];
-          if (!large[w]) {
-            large[w] = 1;
-            region.push_back(w);
-          }
-        }
-      }
-    const std::size_t nodes_before = nodes;
-    for (const std::uint32_t v : region)
-      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
-        for (int side = 0; side < 2; ++side) {
-          const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
-          if (name != kNone && node[name] == kNone) {
-            node[name] = static_cast<std::uint32_t>(nodes++);
-            node_names.push_back(name);
-          }
-        }
-    if (nodes > budget) {
-      // Over the budget: this region and the larger ones are left to the exact closing.
-      for (std::size_t i = nodes_before; i < nodes; ++i)
-        node[node_names[i]] = kNone;
-      nodes = nodes_before;
-      node_names.resize(nodes);
-      for (const std::uint32_t v : region)
-        large[v] = 0;
-      report.skipped_regions = clusters.size() - report.regions;
-      break;
-    }
-    ++report.regions;
+  report.regions = clusters.size();
+  for (const std::vector<std::uint32_t>& cluster : clusters)
     report.points += cluster.size();
-  }
-  if (report.regions == 0)
-    return report;
-
-  // The band: large-region points and their Delaunay neighbours. Its tetrahedra are
-  // those at band points; faces at band points have both of theirs in it.
-  std::vector<std::uint8_t> band(large);
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (large[v])
-      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
-        for (int k = 0; k < 3; ++k)
-          band[table.corners[3 * table.vertex_triangles[s] + k]] = 1;
 
   // Outward sides of the matched triangles, from large components only.
-  std::vector<std::int8_t> facing(triangle_count, 0); // +1: normal of c0 c1 c2 is outward
+  outward.assign(triangle_count, 0); // +1: the normal of c0 c1 c2 is outward
   {
     std::vector<std::array<std::uint32_t, 3>> oriented;
     std::vector<std::uint32_t> source;
@@ -280,150 +564,14 @@ closeLargeRegionsByVolume(const TriangleTable& table,
       const auto& o = oriented[i];
       const bool same = (o[0] == c[0] && o[1] == c[1]) || (o[0] == c[1] && o[1] == c[2]) ||
                         (o[0] == c[2] && o[1] == c[0]);
-      facing[t] = same ? 1 : -1;
+      outward[t] = same ? 1 : -1;
     }
   }
 
-  // The typical face: median size of the matched triangles.
-  double typical = 0.0;
-  {
-    std::vector<float> sizes;
-    for (std::size_t t = 0; t < triangle_count; ++t)
-      if (in_mesh[t] && std::isfinite(table.size[t]))
-        sizes.push_back(table.size[t]);
-    if (sizes.empty())
-      for (std::size_t t = 0; t < triangle_count; ++t)
-        if (std::isfinite(table.size[t]))
-          sizes.push_back(table.size[t]);
-    if (sizes.empty())
-      return report;
-    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-    typical = sizes[sizes.size() / 2];
-  }
-  if (!(typical > 0.0))
-    return report;
-
-  // The faces at band points are the graph's: a face at a large point has both its
-  // tetrahedra among the nodes; a face further out may have one outside them (kBeyond),
-  // and then only tells the node on its other side where the matched surface is.
-  std::vector<std::uint32_t> band_triangles; // each face at a band point once
-  std::vector<std::uint32_t> side_nodes;     // per band triangle: its two nodes
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (!band[v])
-      continue;
-    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
-      const std::uint32_t t = table.vertex_triangles[s];
-      const std::uint32_t* c = &table.corners[3 * t];
-      const std::uint32_t first_band = band[c[0]] ? c[0] : band[c[1]] ? c[1] : c[2];
-      if (first_band != v)
-        continue;
-      std::uint32_t sides[2];
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t name = cellName(table, t, side);
-        sides[side] = name == kNone ? kNone : node[name] == kNone ? kBeyond : node[name];
-      }
-      if ((sides[0] == kBeyond || sides[0] == kNone) &&
-          (sides[1] == kBeyond || sides[1] == kNone))
-        continue;
-      band_triangles.push_back(t);
-      side_nodes.push_back(sides[0]);
-      side_nodes.push_back(sides[1]);
-    }
-  }
-  report.cells = nodes;
-
-  MinCut graph(nodes);
-  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
-    const std::uint32_t t = band_triangles[i];
-    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
-    if (!in_mesh[t]) {
-      const double ratio = static_cast<double>(table.size[t]) / typical;
-      double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
-                                         : kLargestFaceCost;
-      cost *= 1.0 - 0.25 * std::min<int>(indices.absolute(t), 2);
-      // A face at a closed point beyond the regions would break its fan: as costly as
-      // going against a matched triangle's side.
-      const std::uint32_t* c = &table.corners[3 * t];
-      for (int k = 0; k < 3; ++k)
-        if (!large[c[k]] && !open[c[k]])
-          cost = kMatchedSideWeight;
-      const bool node_a = a < kBeyond, node_b = b < kBeyond;
-      if (a == kNone && node_b)
-        graph.addTerminal(b, cost, 0.0);
-      else if (b == kNone && node_a)
-        graph.addTerminal(a, cost, 0.0);
-      else if (node_a && node_b)
-        graph.addEdge(a, b, cost, cost);
-    }
-    if (facing[t] == 0)
-      continue;
-    // Which side is in front: the one whose opposite vertex the outward normal sees.
-    const std::uint32_t* c = &table.corners[3 * t];
-    int front = -1;
-    for (int side = 0; side < 2 && front < 0; ++side) {
-      const std::uint32_t d = table.opposite[2 * t + side];
-      if (d == kNoOppositeVertex)
-        continue;
-      const double o = facing[t] * orientation(&xyz[3 * std::size_t(c[0])],
-                                               &xyz[3 * std::size_t(c[1])],
-                                               &xyz[3 * std::size_t(c[2])],
-                                               &xyz[3 * std::size_t(d)]);
-      front = o > 0.0 ? side : 1 - side;
-    }
-    if (front < 0)
-      continue;
-    const std::uint32_t outer = side_nodes[2 * i + front];
-    const std::uint32_t inner = side_nodes[2 * i + 1 - front];
-    if (outer < kBeyond)
-      graph.addTerminal(outer, kMatchedSideWeight, 0.0);
-    if (inner < kBeyond)
-      graph.addTerminal(inner, 0.0, kMatchedSideWeight);
-  }
-  graph.solve();
-  std::vector<std::uint8_t> outside(nodes);
-  for (std::uint32_t i = 0; i < nodes; ++i)
-    outside[i] = graph.onSourceSide(i) ? 1 : 0;
-  dentToEveryPoint(table, large, band_triangles, side_nodes, outside);
-
-  // The faces between the labels replace the triangles at the large regions' points.
-  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
-    const std::uint32_t t = band_triangles[i];
-    const std::uint32_t* c = &table.corners[3 * t];
-    if (!large[c[0]] && !large[c[1]] && !large[c[2]])
-      continue;
-    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
-    const bool out_a = a == kNone || outside[a];
-    const bool out_b = b == kNone || outside[b];
-    const std::uint8_t now = out_a != out_b ? 1 : 0;
-    if (now && !in_mesh[t])
-      ++report.added_triangles;
-    if (!now && in_mesh[t])
-      ++report.removed_triangles;
-    in_mesh[t] = now;
-  }
-  report.repair_flips =
-      makeInterfaceManifold(table, indices, large, node, node_names, outside, in_mesh);
-
-  // Outward sides for the final orientation: the labels' at the faces between them, the
-  // matched surface's elsewhere.
-  outward = std::move(facing);
-  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
-    const std::uint32_t t = band_triangles[i];
-    const std::uint32_t* c = &table.corners[3 * t];
-    if (!in_mesh[t] || !(large[c[0]] || large[c[1]] || large[c[2]]))
-      continue;
-    const std::uint32_t a = side_nodes[2 * i];
-    const int outer = a == kNone || outside[a] ? 0 : 1;
-    // The side whose opposite vertex the ascending corners' normal sees.
-    const std::uint32_t d = table.opposite[2 * t + outer];
-    const std::uint32_t e = table.opposite[2 * t + 1 - outer];
-    const double* p0 = &xyz[3 * std::size_t(c[0])];
-    const double* p1 = &xyz[3 * std::size_t(c[1])];
-    const double* p2 = &xyz[3 * std::size_t(c[2])];
-    const double o = d != kNoOppositeVertex
-                         ? orientation(p0, p1, p2, &xyz[3 * std::size_t(d)])
-                         : -orientation(p0, p1, p2, &xyz[3 * std::size_t(e)]);
-    outward[t] = o > 0.0 ? 1 : o < 0.0 ? -1 : 0;
+  VolumeLabeller labeller(table, xyz, indices, in_mesh, outward, open, typical);
+  for (const std::vector<std::uint32_t>& batch : batchesOf(xyz, clusters, batch_points)) {
+    labeller.label(batch, report);
+    ++report.batches;
   }
   return report;
 }

@@ -124,8 +124,12 @@ TEST(HoleClosing, TinyConvexCloudsAreClosed)
   }
 }
 
-TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
+/** The ellipsoid with a 300-point cap removed, closed by the volumetric step in batches
+ * of \a batch_points and then by the exact closing. */
+void
+expectCapClosedByVolume(std::size_t batch_points)
 {
+  SCOPED_TRACE("batches of " + std::to_string(batch_points) + " points");
   MatchedMesh mesh(33);
   ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
   // A cap of the ellipsoid: the 300 points nearest to point 0 lose their fans.
@@ -142,14 +146,25 @@ TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
   ASSERT_FALSE(mesh.topology().watertight);
 
   std::vector<std::int8_t> outward;
-  const auto volume = pcl_ufm::closeLargeRegionsByVolume(
-      mesh.table, mesh.xyz, mesh.matching->indices(), mesh.in_mesh, outward);
+  const auto volume =
+      pcl_ufm::closeLargeRegionsByVolume(mesh.table,
+                                         mesh.xyz,
+                                         mesh.matching->indices(),
+                                         mesh.in_mesh,
+                                         outward,
+                                         pcl_ufm::kVolumetricRegionPoints,
+                                         batch_points);
   EXPECT_EQ(volume.regions, 1u);
+  // The cap (and more: the 300 points' neighbours lose triangles too) in pieces.
+  if (batch_points >= volume.points)
+    EXPECT_EQ(volume.batches, 1u);
+  else // halved at medians until each piece fits
+    EXPECT_GE(volume.batches, (volume.points + batch_points - 1) / batch_points);
   ASSERT_EQ(outward.size(), mesh.in_mesh.size());
   EXPECT_GE(volume.points, 300u);
   EXPECT_GT(volume.cells, 0u);
   EXPECT_GT(volume.added_triangles, 0u);
-  // The boundary of a volume: every edge in an even number of triangles.
+  // One batch: the boundary of a volume, every edge in an even number of triangles.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (std::size_t f = 0; f < mesh.in_mesh.size(); ++f)
     if (mesh.in_mesh[f])
@@ -163,7 +178,9 @@ TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
     std::size_t j = i;
     while (j < edges.size() && edges[j] == edges[i])
       ++j;
-    EXPECT_EQ((j - i) % 2, 0u) << edges[i].first << " " << edges[i].second;
+    if (volume.batches == 1) {
+      EXPECT_EQ((j - i) % 2, 0u) << edges[i].first << " " << edges[i].second;
+    }
     i = j;
   }
   const auto closing = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh);
@@ -201,6 +218,17 @@ TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
                a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   EXPECT_GT(volume6, 0.0);
+}
+
+TEST(VolumetricClosing, LargeHoleIsClosedAsTheBoundaryOfAVolume)
+{
+  expectCapClosedByVolume(pcl_ufm::kVolumetricBatchPoints);
+}
+
+TEST(VolumetricClosing, LargeHoleIsClosedInBatches)
+{
+  // Batches labelled one after the other, each seeing the surface the ones before chose.
+  expectCapClosedByVolume(64);
 }
 
 TEST(VolumetricClosing, SmallHolesAreLeftToTheExactClosing)

@@ -91,10 +91,9 @@ struct ReconstructionStatistics {
    * the matched triangles; the regions above then make that boundary manifold. */
   std::size_t volumetric_regions = 0;
   std::size_t volumetric_points = 0; ///< open points in them
-  /** Large clusters left to the exact closing alone: their tetrahedra were over the
-   * memory budget of the volumetric step (8 per point of the cloud, at
-   * most 2 million + 2 per point). */
-  std::size_t volumetric_skipped_regions = 0;
+  /** Batches of about 150,000 points the volumetric step labelled one after the other
+   * (its memory bound; a larger cluster is cut into pieces). */
+  std::size_t volumetric_batches = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing
