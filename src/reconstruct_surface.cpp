@@ -263,6 +263,12 @@ runPipeline(const PointView& points,
   std::vector<std::uint8_t> in_mesh(table.triangleCount(), 0);
   for (const std::uint32_t t : matching.fullyMatchedTriangles())
     in_mesh[t] = 1;
+  // What only the iterations needed goes before the closing, whose volumetric step is
+  // the later peak (at 1M points: 148 MB of slots, 37 MB of umbrellas, 12 MB of index).
+  matching.releaseUmbrellas();
+  std::vector<std::uint32_t>().swap(table.triangle_slots);
+  matching.setGeometricIndex(nullptr);
+  std::vector<std::uint8_t>().swap(geometric);
   // Outward sides known from the volumetric step (empty: none), for the orientation.
   std::vector<std::int8_t> outward;
   if (parameters.close_holes) {

@@ -356,6 +356,13 @@ UmbrellaMatching::iterate(int maximum_iterations,
   }
 }
 
+void
+UmbrellaMatching::releaseUmbrellas()
+{
+  std::vector<std::uint8_t>().swap(in_umbrella_);
+  std::vector<std::uint32_t>().swap(colour_);
+}
+
 std::vector<std::uint32_t>
 UmbrellaMatching::fullyMatchedTriangles() const
 {

@@ -78,6 +78,10 @@ class UmbrellaMatching {
   /** Triangles with M_f = 3, ascending. */
   std::vector<std::uint32_t>
   fullyMatchedTriangles() const;
+  /** Frees the umbrellas (inUmbrella() is empty afterwards) once the iterations are
+   * done: the closing needs only the indices and the matched points. */
+  void
+  releaseUmbrellas();
 
   // What the run did, for the statistics.
   int iterations = 0;
