@@ -2,6 +2,8 @@
 #include "orientation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <queue>
 #include <utility>
 
 namespace pcl_ufm {
@@ -121,34 +123,100 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     }
   }
 
+  // Unit normals as the triangles now stand (flip negates them).
+  std::vector<float> normal(3 * count, 0.0f);
+  for (std::size_t t = 0; t < count; ++t) {
+    const double* p = &xyz[3 * std::size_t(triangles[t][0])];
+    const double* q = &xyz[3 * std::size_t(triangles[t][1])];
+    const double* r = &xyz[3 * std::size_t(triangles[t][2])];
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (length > 0.0)
+      for (int c = 0; c < 3; ++c)
+        normal[3 * t + c] = static_cast<float>(n[c] / length);
+  }
+  const auto orientFrom = [&](std::uint32_t t, int k, std::uint32_t u) {
+    // Neighbours walk a shared edge in opposite directions.
+    if (direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1) {
+      flip(u);
+      for (int c = 0; c < 3; ++c)
+        normal[3 * u + c] = -normal[3 * u + c];
+    }
+  };
+
+  // Each component grows from its lowest triangle across the flattest edge first (a
+  // maximum spanning tree of the normals' agreement, as in Hoppe's normal orientation):
+  // where the surface is not orientable, the conflicts then gather at its sharpest
+  // folds (a twisted strip between two sheets) instead of along whatever line a
+  // depth-first walk closed.
+  struct Step {
+    float flatness;
+    std::uint32_t to, from;
+    std::uint8_t side;
+    bool
+    operator<(const Step& other) const
+    {
+      if (flatness != other.flatness)
+        return flatness < other.flatness;
+      return to != other.to ? to > other.to : from > other.from;
+    }
+  };
+  std::priority_queue<Step> frontier;
   std::vector<std::uint32_t> component(count, kNone);
   std::vector<std::uint32_t> stack;
   std::vector<std::uint32_t> members;
+  const auto reach = [&](std::uint32_t t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t u = neighbour[3 * t + k];
+      if (u == kNone || component[u] != kNone)
+        continue;
+      const int sign =
+          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1 ? -1 : 1;
+      float dot = 0.0f;
+      for (int c = 0; c < 3; ++c)
+        dot += normal[3 * t + c] * normal[3 * u + c];
+      frontier.push({sign * dot, u, t, static_cast<std::uint8_t>(k)});
+    }
+  };
   for (std::size_t seed = 0; seed < count; ++seed) {
     if (component[seed] != kNone)
       continue;
     const auto id = static_cast<std::uint32_t>(report.components++);
     members.clear();
     component[seed] = id;
-    stack.push_back(static_cast<std::uint32_t>(seed));
     // A component reached by the hints is oriented already: only its members are
     // collected.
     const bool oriented = placed[seed] != 0;
-    while (!stack.empty()) {
-      const std::uint32_t t = stack.back();
-      stack.pop_back();
-      members.push_back(t);
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t u = neighbour[3 * t + k];
-        if (u == kNone || component[u] != kNone)
-          continue;
-        // Neighbours walk a shared edge in opposite directions.
-        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        if (!oriented && direction(triangles[u], a, b) == 1)
-          flip(u);
-        component[u] = id;
-        stack.push_back(u);
+    if (oriented) {
+      stack.push_back(static_cast<std::uint32_t>(seed));
+      while (!stack.empty()) {
+        const std::uint32_t t = stack.back();
+        stack.pop_back();
+        members.push_back(t);
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t u = neighbour[3 * t + k];
+          if (u == kNone || component[u] != kNone)
+            continue;
+          component[u] = id;
+          stack.push_back(u);
+        }
       }
+      continue;
+    }
+    members.push_back(static_cast<std::uint32_t>(seed));
+    reach(static_cast<std::uint32_t>(seed));
+    while (!frontier.empty()) {
+      const Step step = frontier.top();
+      frontier.pop();
+      if (component[step.to] != kNone)
+        continue;
+      orientFrom(step.from, step.side, step.to);
+      component[step.to] = id;
+      members.push_back(step.to);
+      reach(step.to);
     }
     if (oriented)
       continue;

@@ -106,6 +106,30 @@ inwardOctahedron()
           {0, 2, 5}, {2, 1, 5}, {1, 3, 5}, {3, 0, 5}};
 }
 
+TEST(Orientation, TheSeamIsCutAtTheSharpestFold)
+{
+  // A flat annulus glued with a half twist in one quad only, which is folded onto
+  // itself; everywhere else the strip is flat. Numbered so that the folded quad is
+  // half-way round from the first triangle, where a depth-first walk from it closed its
+  // loop (next to that triangle). The cut must go through the fold.
+  const std::uint32_t n = 24, fold = 12;
+  Triangles twisted, flat;
+  std::vector<double> twisted_xyz, xyz;
+  band(n, true, twisted, twisted_xyz); // topology: the twist in the last quad
+  band(n, false, flat, xyz);           // geometry: flat
+  Triangles triangles(twisted.size());
+  for (std::uint32_t q = 0; q < n; ++q) { // quad q goes to position q + fold + 1
+    const std::uint32_t position = (q + fold + 1) % n;
+    triangles[2 * position] = twisted[2 * q];
+    triangles[2 * position + 1] = twisted[2 * q + 1];
+  }
+  ASSERT_EQ(topologyOf(triangles, 2 * n).boundary_loops, 1u); // one boundary: Moebius
+  const auto report = pcl_ufm::orientTrianglesCuttingSeams(triangles, xyz);
+  ASSERT_EQ(report.removed.size(), 1u);
+  EXPECT_GE(report.removed[0], 2 * fold - 1);
+  EXPECT_LE(report.removed[0], 2 * fold + 2);
+}
+
 TEST(Orientation, ClosedSurfaceFacesOutward)
 {
   Triangles triangles = inwardOctahedron();
