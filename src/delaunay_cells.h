@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "gabriel_test.h"
 #include "triangle_table.h"
 
 #include <cstdint>
@@ -23,6 +24,28 @@ findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::
  * opposite[2t + s]), or kNoCell for the infinite one. */
 std::uint32_t
 cellName(const TriangleTable& table, std::uint32_t t, int s);
+
+/** Calls \a visit(name) once for each finite tetrahedron at vertex \a v: from its
+ * named face where that face is at v (no search), else (v is its highest corner) from
+ * its face at v without its lowest corner. */
+template <typename Visit>
+void
+forEachCellAt(const TriangleTable& table, std::uint32_t v, Visit visit)
+{
+  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    const std::uint32_t* c = &table.corners[3 * t];
+    for (int side = 0; side < 2; ++side) {
+      const std::uint32_t d = table.opposite[2 * t + side];
+      if (d == kNoOppositeVertex)
+        continue;
+      if (d > c[2])
+        visit(2 * t + static_cast<std::uint32_t>(side));
+      else if (c[2] == v && d < c[0])
+        visit(cellName(table, t, side));
+    }
+  }
+}
 
 /** The tetrahedron \a name's four faces (faces[0] the named one) and, for each, the
  * corner opposite it. */

@@ -244,14 +244,12 @@ VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
       }
     }
   for (const std::uint32_t v : region_)
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t name = cellName(table_, table_.vertex_triangles[s], side);
-        if (name != kNone && node_[name] == kNone) {
-          node_[name] = static_cast<std::uint32_t>(node_names_.size());
-          node_names_.push_back(name);
-        }
+    forEachCellAt(table_, v, [this](std::uint32_t name) {
+      if (node_[name] == kNone) {
+        node_[name] = static_cast<std::uint32_t>(node_names_.size());
+        node_names_.push_back(name);
       }
+    });
 }
 
 void

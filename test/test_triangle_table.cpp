@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Delaunay extraction and the flat triangle tables.
 #include "delaunay_backend.h"
+#include "delaunay_cells.h"
 #include "triangle_table.h"
 
 #include <gtest/gtest.h>
@@ -155,6 +156,54 @@ TEST(TriangleTable, CircumcircleDiameter)
   EXPECT_NEAR(pcl_ufm::circumcircleDiameter(a, b, c), 2.0 / std::sqrt(3.0), 1e-6);
   const double d[3] = {2, 0, 0};
   EXPECT_TRUE(std::isinf(pcl_ufm::circumcircleDiameter(a, b, d)));
+}
+
+TEST(DelaunayCells, EachTetrahedronAtAVertexOnceAndNamedAlike)
+{
+  const std::vector<double> xyz = randomPoints(500, 5);
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error));
+  pcl_ufm::TriangleTable table;
+  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  std::size_t total = 0;
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v) {
+    // Every side of every face at v names a tetrahedron at v (or the infinite one).
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t name = pcl_ufm::cellName(table, table.vertex_triangles[s], side);
+        if (name != pcl_ufm::kNoCell)
+          expected.push_back(name);
+      }
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    std::vector<std::uint32_t> visited;
+    pcl_ufm::forEachCellAt(table, v, [&](std::uint32_t name) { visited.push_back(name); });
+    std::sort(visited.begin(), visited.end());
+    EXPECT_EQ(visited, expected) << "vertex " << v;
+    total += visited.size();
+    // A name's faces contain v three times out of four, and its corners include v.
+    for (const std::uint32_t name : visited) {
+      std::uint32_t cell_faces[4], corners[4];
+      pcl_ufm::cellFaces(table, name, cell_faces, corners);
+      EXPECT_NE(std::find(corners, corners + 4, v), corners + 4);
+      for (int k = 0; k < 4; ++k) {
+        ASSERT_NE(cell_faces[k], pcl_ufm::kNoCell);
+        const std::uint32_t* c = &table.corners[3 * cell_faces[k]];
+        EXPECT_EQ(c[0] == corners[k] || c[1] == corners[k] || c[2] == corners[k], false);
+      }
+    }
+  }
+  // Each finite tetrahedron has four corners.
+  std::size_t cells = 0;
+  for (std::size_t t = 0; t < table.triangleCount(); ++t)
+    for (int side = 0; side < 2; ++side)
+      cells += table.opposite[2 * t + side] != pcl_ufm::kNoOppositeVertex &&
+                       table.opposite[2 * t + side] > table.corners[3 * t + 2]
+                   ? 1
+                   : 0;
+  EXPECT_EQ(total, 4 * cells);
 }
 
 } // namespace
