@@ -206,8 +206,40 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       }
       continue;
     }
-    members.push_back(static_cast<std::uint32_t>(seed));
-    reach(static_cast<std::uint32_t>(seed));
+    // Depth first, which is cheaper; an orientable component comes out the same either
+    // way (consistent, up to the sign chosen below). Only a component left with a
+    // conflict is grown again, flattest edge first.
+    stack.push_back(static_cast<std::uint32_t>(seed));
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      members.push_back(t);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t u = neighbour[3 * t + k];
+        if (u == kNone || component[u] != kNone)
+          continue;
+        orientFrom(t, k, u);
+        component[u] = id;
+        stack.push_back(u);
+      }
+    }
+    bool consistent = true;
+    for (std::size_t i = 0; i < members.size() && consistent; ++i) {
+      const std::uint32_t t = members[i];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t u = neighbour[3 * t + k];
+        if (u != kNone &&
+            direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1)
+          consistent = false;
+      }
+    }
+    if (!consistent) {
+      for (const std::uint32_t t : members)
+        component[t] = kNone;
+      component[seed] = id;
+      members.assign(1, static_cast<std::uint32_t>(seed));
+      reach(static_cast<std::uint32_t>(seed));
+    }
     while (!frontier.empty()) {
       const Step step = frontier.top();
       frontier.pop();
