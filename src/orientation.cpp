@@ -187,28 +187,11 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     const auto id = static_cast<std::uint32_t>(report.components++);
     members.clear();
     component[seed] = id;
-    // A component reached by the hints is oriented already: only its members are
-    // collected.
-    const bool oriented = placed[seed] != 0;
-    if (oriented) {
-      stack.push_back(static_cast<std::uint32_t>(seed));
-      while (!stack.empty()) {
-        const std::uint32_t t = stack.back();
-        stack.pop_back();
-        members.push_back(t);
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t u = neighbour[3 * t + k];
-          if (u == kNone || component[u] != kNone)
-            continue;
-          component[u] = id;
-          stack.push_back(u);
-        }
-      }
-      continue;
-    }
     // Depth first, which is cheaper; an orientable component comes out the same either
     // way (consistent, up to the sign chosen below). Only a component left with a
-    // conflict is grown again, flattest edge first.
+    // conflict is grown again, flattest edge first. A component reached by the hints is
+    // oriented already: only its members are collected.
+    const bool oriented = placed[seed] != 0;
     stack.push_back(static_cast<std::uint32_t>(seed));
     while (!stack.empty()) {
       const std::uint32_t t = stack.back();
@@ -218,11 +201,14 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
         const std::uint32_t u = neighbour[3 * t + k];
         if (u == kNone || component[u] != kNone)
           continue;
-        orientFrom(t, k, u);
+        if (!oriented)
+          orientFrom(t, k, u);
         component[u] = id;
         stack.push_back(u);
       }
     }
+    if (oriented)
+      continue;
     bool consistent = true;
     for (std::size_t i = 0; i < members.size() && consistent; ++i) {
       const std::uint32_t t = members[i];
@@ -250,8 +236,6 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       members.push_back(step.to);
       reach(step.to);
     }
-    if (oriented)
-      continue;
 
     // Outward: positive signed volume about the component's centroid.
     double centroid[3] = {0.0, 0.0, 0.0};
