@@ -59,8 +59,10 @@ struct Parameters {
    * stops, as the paper does. Default true. */
   bool close_holes = true;
 
-  /** Worker threads for the per-point work; 0 picks the machine's core count. The mesh
-   * does not depend on it. Default 0. */
+  /** Worker threads for the per-point work, and for CGAL's parallel Delaunay insertion
+   * (from 50,000 points, where the library was built with TBB, on the threads the point
+   * normals leave free); 0 picks the machine's core count. The mesh does not depend on
+   * it. Default 0. */
   unsigned int number_of_threads = 0;
   /** Memory the reconstruction may use, in bytes: the run fails before the Delaunay
    * step (Failure::out_of_memory, with the estimate in the message) when its estimate
