@@ -3,28 +3,7 @@
 
 #include "gabriel_test.h"
 
-#include <algorithm>
-#include <array>
-
 namespace pcl_ufm {
-
-// Triangles are numbered in lexicographic order, so a's list is sorted by corners.
-std::uint32_t
-findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c)
-{
-  const std::uint32_t* begin = &table.vertex_triangles[table.vertex_offsets[a]];
-  const std::uint32_t* end = &table.vertex_triangles[table.vertex_offsets[a + 1]];
-  const std::array<std::uint32_t, 3> key{a, b, c};
-  const auto corners = [&table](std::uint32_t t) {
-    return std::array<std::uint32_t, 3>{
-        table.corners[3 * t], table.corners[3 * t + 1], table.corners[3 * t + 2]};
-  };
-  const std::uint32_t* found = std::lower_bound(
-      begin, end, key, [&](std::uint32_t t, const std::array<std::uint32_t, 3>& k) {
-        return corners(t) < k;
-      });
-  return found != end && corners(*found) == key ? *found : kNoCell;
-}
 
 namespace {
 

@@ -13,12 +13,8 @@ namespace pcl_ufm {
  * of its three lowest corners, the side whose opposite vertex (the table's
  * opposite[2g + s]) is its highest corner. Needs the table's opposite vertices. */
 
-/** No such triangle or tetrahedron (for a cell: the infinite one). */
+/** No such triangle or tetrahedron (for a tetrahedron: the infinite one). */
 constexpr std::uint32_t kNoCell = 0xffffffffu;
-
-/** The triangle with ascending corners a < b < c, or kNoCell. */
-std::uint32_t
-findTriangle(const TriangleTable& table, std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
 /** The name of the tetrahedron on side \a s of triangle \a t (the one of t and
  * opposite[2t + s]), or kNoCell for the infinite one. */

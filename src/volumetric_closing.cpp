@@ -17,7 +17,6 @@ namespace pcl_ufm {
 
 namespace {
 
-constexpr std::uint32_t kNone = kNoCell;
 /** A tetrahedron that is not a node of the cut graph. */
 constexpr std::uint32_t kBeyond = 0xfffffffeu;
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
@@ -52,7 +51,7 @@ dentToEveryPoint(const TriangleTable& table,
                  std::vector<std::uint8_t>& outside)
 {
   const std::size_t nodes = outside.size();
-  // Face neighbours of each node, 4 at most (kNone: the infinite side).
+  // Face neighbours of each node, 4 at most (kNoCell: the infinite side).
   std::vector<std::uint32_t> neighbour(4 * nodes, kBeyond);
   std::vector<std::uint8_t> filled(nodes, 0);
   for (std::size_t i = 0; i < band_triangles.size(); ++i) {
@@ -84,7 +83,7 @@ dentToEveryPoint(const TriangleTable& table,
       }
   }
   const auto label = [&outside](std::uint32_t node) {
-    return node == kNone ? std::uint8_t(1) : outside[node];
+    return node == kNoCell ? std::uint8_t(1) : outside[node];
   };
   std::vector<std::uint32_t> cells;
   for (std::uint32_t v = 0; v < n; ++v) {
@@ -96,7 +95,7 @@ dentToEveryPoint(const TriangleTable& table,
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t node = side_nodes[2 * at[j] + side];
         seen[label(node)] = true;
-        if (node != kNone)
+        if (node != kNoCell)
           cells.push_back(node);
       }
     if (seen[0] && seen[1])
@@ -104,7 +103,7 @@ dentToEveryPoint(const TriangleTable& table,
     std::sort(cells.begin(), cells.end());
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     const std::uint8_t other = seen[1] ? 0 : 1;
-    std::uint32_t best = kNone;
+    std::uint32_t best = kNoCell;
     int best_count = 0;
     for (const std::uint32_t cell : cells) {
       int count = 0;
@@ -115,14 +114,10 @@ dentToEveryPoint(const TriangleTable& table,
         best = cell;
       }
     }
-    if (best != kNone)
+    if (best != kNoCell)
       outside[best] = other;
   }
 }
-
-} // namespace
-
-namespace {
 
 /** Labels batches of region points one after the other, each seeing what the batches
  * before it made of the mesh: their faces between the labels are surface with a known
@@ -143,7 +138,7 @@ class VolumeLabeller {
   , outward_(outward)
   , open_(open)
   , typical_(typical)
-  , node_(2 * table.triangleCount(), kNone)
+  , node_(2 * table.triangleCount(), kNoCell)
   , large_(table.vertex_count, 0)
   , band_(table.vertex_count, 0)
   {}
@@ -173,7 +168,7 @@ class VolumeLabeller {
   std::vector<std::uint8_t>& open_;
   const double typical_;
 
-  std::vector<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNone
+  std::vector<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNoCell
   std::vector<std::uint8_t> large_;  ///< per point: in this batch's region
   std::vector<std::uint8_t> band_;   ///< per point: in the region or next to it
   std::vector<std::uint32_t> region_;
@@ -203,7 +198,7 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
     if (!in_mesh_[t] || !(large_[c[0]] || large_[c[1]] || large_[c[2]]))
       continue;
     const std::uint32_t a = side_nodes_[2 * i];
-    const int outer = a == kNone || outside_[a] ? 0 : 1;
+    const int outer = a == kNoCell || outside_[a] ? 0 : 1;
     // The side whose opposite vertex the ascending corners' normal sees.
     const std::uint32_t d = table_.opposite[2 * t + outer];
     const std::uint32_t e = table_.opposite[2 * t + 1 - outer];
@@ -245,7 +240,7 @@ VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
     }
   for (const std::uint32_t v : region_)
     forEachCellAt(table_, v, [this](std::uint32_t name) {
-      if (node_[name] == kNone) {
+      if (node_[name] == kNoCell) {
         node_[name] = static_cast<std::uint32_t>(node_names_.size());
         node_names_.push_back(name);
       }
@@ -284,10 +279,10 @@ VolumeLabeller::collectBand()
       std::uint32_t sides[2];
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t name = cellName(table_, t, side);
-        sides[side] = name == kNone ? kNone : node_[name] == kNone ? kBeyond : node_[name];
+        sides[side] = name == kNoCell ? kNoCell : node_[name] == kNoCell ? kBeyond : node_[name];
       }
-      if ((sides[0] == kBeyond || sides[0] == kNone) &&
-          (sides[1] == kBeyond || sides[1] == kNone))
+      if ((sides[0] == kBeyond || sides[0] == kNoCell) &&
+          (sides[1] == kBeyond || sides[1] == kNoCell))
         continue;
       band_triangles_.push_back(t);
       side_nodes_.push_back(sides[0]);
@@ -315,9 +310,9 @@ VolumeLabeller::buildAndSolve()
         if (!large_[c[k]] && !open_[c[k]])
           cost = kMatchedSideWeight;
       const bool node_a = a < kBeyond, node_b = b < kBeyond;
-      if (a == kNone && node_b)
+      if (a == kNoCell && node_b)
         graph.addTerminal(b, cost, 0.0);
-      else if (b == kNone && node_a)
+      else if (b == kNoCell && node_a)
         graph.addTerminal(a, cost, 0.0);
       else if (node_a && node_b)
         graph.addEdge(a, b, cost, cost);
@@ -361,8 +356,8 @@ VolumeLabeller::replaceTriangles(VolumetricReport& report)
     if (!large_[c[0]] && !large_[c[1]] && !large_[c[2]])
       continue;
     const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
-    const bool out_a = a == kNone || outside_[a];
-    const bool out_b = b == kNone || outside_[b];
+    const bool out_a = a == kNoCell || outside_[a];
+    const bool out_b = b == kNoCell || outside_[b];
     const std::uint8_t now = out_a != out_b ? 1 : 0;
     if (now && !in_mesh_[t])
       ++report.added_triangles;
@@ -376,7 +371,7 @@ void
 VolumeLabeller::reset()
 {
   for (const std::uint32_t name : node_names_)
-    node_[name] = kNone;
+    node_[name] = kNoCell;
   for (const std::uint32_t v : region_)
     large_[v] = 0;
   for (const std::uint32_t v : band_points_)
