@@ -26,54 +26,56 @@ makeInterfaceManifold(const TriangleTable& table,
       queued[v] = 1;
     }
   std::size_t flips = 0;
-  std::vector<std::uint32_t> cells;
-  const auto toggle = [&](std::uint32_t x) {
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[x], faces, corners);
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t* c = &table.corners[3 * faces[k]];
+  // A node's tetrahedron: its four faces and the corner opposite each.
+  struct Cell {
+    std::uint32_t faces[4];
+    std::uint32_t corners[4];
+  };
+  const auto cellOf = [&](std::uint32_t x) {
+    Cell cell;
+    cellFaces(table, node_names[x], cell.faces, cell.corners);
+    return cell;
+  };
+  const auto toggle = [&](std::uint32_t x, const Cell& cell) {
+    for (const std::uint32_t f : cell.faces) {
+      const std::uint32_t* c = &table.corners[3 * f];
       if (large[c[0]] || large[c[1]] || large[c[2]])
-        in_mesh[faces[k]] ^= 1;
+        in_mesh[f] ^= 1;
     }
     outside[x] ^= 1;
   };
-  const auto discs = [&](std::uint32_t x) {
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[x], faces, corners);
+  const auto discs = [&](const Cell& cell) {
     int count = 0;
-    for (int k = 0; k < 4; ++k)
-      count += isClosedDisc(table, in_mesh, corners[k]) ? 1 : 0;
+    for (const std::uint32_t w : cell.corners)
+      count += isClosedDisc(table, in_mesh, w) ? 1 : 0;
     return count;
   };
+  std::vector<std::uint32_t> cells;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint32_t v = queue[head];
     queued[v] = 0;
     if (isClosedDisc(table, in_mesh, v))
       continue;
     cells.clear();
-    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t name = cellName(table, table.vertex_triangles[s], side);
-        if (name != kNoCell && node[name] != kNoCell)
-          cells.push_back(node[name]);
-      }
+    forEachCellAt(table, v, [&](std::uint32_t name) {
+      if (node[name] != kNoCell)
+        cells.push_back(node[name]);
+    });
     std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     std::uint32_t best = kNoCell;
     int best_gain = 0;
     int best_matched = 0;
     for (const std::uint32_t x : cells) {
-      const int before = discs(x);
-      toggle(x);
-      const int gain = discs(x) - before;
-      toggle(x);
+      const Cell cell = cellOf(x);
+      const int before = discs(cell);
+      toggle(x, cell);
+      const int gain = discs(cell) - before;
+      toggle(x, cell);
       if (gain <= 0)
         continue;
-      std::uint32_t faces[4], corners[4];
-      cellFaces(table, node_names[x], faces, corners);
       int matched = 0;
-      for (int k = 0; k < 4; ++k)
-        matched += indices.absolute(faces[k]) == 3 ? 1 : 0;
+      for (const std::uint32_t f : cell.faces)
+        matched += indices.absolute(f) == 3 ? 1 : 0;
       if (gain > best_gain || (gain == best_gain && matched < best_matched)) {
         best = x;
         best_gain = gain;
@@ -82,17 +84,14 @@ makeInterfaceManifold(const TriangleTable& table,
     }
     if (best == kNoCell)
       continue;
-    toggle(best);
+    const Cell cell = cellOf(best);
+    toggle(best, cell);
     ++flips;
-    std::uint32_t faces[4], corners[4];
-    cellFaces(table, node_names[best], faces, corners);
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t w = corners[k];
+    for (const std::uint32_t w : cell.corners)
       if (large[w] && !queued[w] && !isClosedDisc(table, in_mesh, w)) {
         queue.push_back(w);
         queued[w] = 1;
       }
-    }
   }
   return flips;
 }
