@@ -95,6 +95,18 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     std::swap(triangles[t][1], triangles[t][2]);
     std::swap(neighbour[3 * t], neighbour[3 * t + 2]);
   };
+  // Neighbours agree when they walk their shared edge (side k of t) in opposite
+  // directions.
+  const auto disagree = [&](std::uint32_t t, int k, std::uint32_t u) {
+    return direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1;
+  };
+  // u takes t's orientation across side k; true when that reversed it.
+  const auto follow = [&](std::uint32_t t, int k, std::uint32_t u) {
+    if (!disagree(t, k, u))
+      return false;
+    flip(u);
+    return true;
+  };
 
   // Hinted triangles first: each takes its known side, and the unhinted ones around
   // them follow breadth first, from all hinted triangles at once.
@@ -114,18 +126,17 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
         const std::uint32_t u = neighbour[3 * t + k];
         if (u == kNone || placed[u])
           continue;
-        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        if (direction(triangles[u], a, b) == 1)
-          flip(u);
+        follow(t, k, u);
         placed[u] = 1;
         queue.push_back(u);
       }
     }
   }
 
-  // Unit normals as the triangles now stand (flip negates them).
-  std::vector<float> normal(3 * count, 0.0f);
-  for (std::size_t t = 0; t < count; ++t) {
+  // Unit normals as the triangles stand, only for the components that need the
+  // spanning tree below (a flip negates them).
+  std::vector<float> normal;
+  const auto computeNormal = [&](std::uint32_t t) {
     const double* p = &xyz[3 * std::size_t(triangles[t][0])];
     const double* q = &xyz[3 * std::size_t(triangles[t][1])];
     const double* r = &xyz[3 * std::size_t(triangles[t][2])];
@@ -134,24 +145,15 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                          u[0] * v[1] - u[1] * v[0]};
     const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (length > 0.0)
-      for (int c = 0; c < 3; ++c)
-        normal[3 * t + c] = static_cast<float>(n[c] / length);
-  }
-  const auto orientFrom = [&](std::uint32_t t, int k, std::uint32_t u) {
-    // Neighbours walk a shared edge in opposite directions.
-    if (direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1) {
-      flip(u);
-      for (int c = 0; c < 3; ++c)
-        normal[3 * u + c] = -normal[3 * u + c];
-    }
+    for (int c = 0; c < 3; ++c)
+      normal[3 * t + c] = length > 0.0 ? static_cast<float>(n[c] / length) : 0.0f;
   };
 
-  // Each component grows from its lowest triangle across the flattest edge first (a
-  // maximum spanning tree of the normals' agreement, as in Hoppe's normal orientation):
-  // where the surface is not orientable, the conflicts then gather at its sharpest
-  // folds (a twisted strip between two sheets) instead of along whatever line a
-  // depth-first walk closed.
+  // A component that is not orientable grows again from its lowest triangle across the
+  // flattest edge first (a maximum spanning tree of the normals' agreement, as in
+  // Hoppe's normal orientation): the conflicts then gather at its sharpest folds (a
+  // twisted strip between two sheets) instead of along whatever line a depth-first
+  // walk closed.
   struct Step {
     float flatness;
     std::uint32_t to, from;
@@ -173,8 +175,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       const std::uint32_t u = neighbour[3 * t + k];
       if (u == kNone || component[u] != kNone)
         continue;
-      const int sign =
-          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1 ? -1 : 1;
+      const int sign = disagree(t, k, u) ? -1 : 1;
       float dot = 0.0f;
       for (int c = 0; c < 3; ++c)
         dot += normal[3 * t + c] * normal[3 * u + c];
@@ -188,9 +189,8 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     members.clear();
     component[seed] = id;
     // Depth first, which is cheaper; an orientable component comes out the same either
-    // way (consistent, up to the sign chosen below). Only a component left with a
-    // conflict is grown again, flattest edge first. A component reached by the hints is
-    // oriented already: only its members are collected.
+    // way (consistent, up to the sign chosen below). A component reached by the hints
+    // is oriented already: only its members are collected.
     const bool oriented = placed[seed] != 0;
     stack.push_back(static_cast<std::uint32_t>(seed));
     while (!stack.empty()) {
@@ -202,7 +202,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
         if (u == kNone || component[u] != kNone)
           continue;
         if (!oriented)
-          orientFrom(t, k, u);
+          follow(t, k, u);
         component[u] = id;
         stack.push_back(u);
       }
@@ -210,31 +210,34 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     if (oriented)
       continue;
     bool consistent = true;
-    for (std::size_t i = 0; i < members.size() && consistent; ++i) {
-      const std::uint32_t t = members[i];
+    for (std::size_t i = 0; i < members.size() && consistent; ++i)
       for (int k = 0; k < 3; ++k) {
-        const std::uint32_t u = neighbour[3 * t + k];
-        if (u != kNone &&
-            direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1)
+        const std::uint32_t u = neighbour[3 * members[i] + k];
+        if (u != kNone && disagree(members[i], k, u))
           consistent = false;
       }
-    }
     if (!consistent) {
-      for (const std::uint32_t t : members)
+      if (normal.empty())
+        normal.resize(3 * count);
+      for (const std::uint32_t t : members) {
+        computeNormal(t);
         component[t] = kNone;
+      }
       component[seed] = id;
       members.assign(1, static_cast<std::uint32_t>(seed));
       reach(static_cast<std::uint32_t>(seed));
-    }
-    while (!frontier.empty()) {
-      const Step step = frontier.top();
-      frontier.pop();
-      if (component[step.to] != kNone)
-        continue;
-      orientFrom(step.from, step.side, step.to);
-      component[step.to] = id;
-      members.push_back(step.to);
-      reach(step.to);
+      while (!frontier.empty()) {
+        const Step step = frontier.top();
+        frontier.pop();
+        if (component[step.to] != kNone)
+          continue;
+        if (follow(step.from, step.side, step.to))
+          for (int c = 0; c < 3; ++c)
+            normal[3 * step.to + c] = -normal[3 * step.to + c];
+        component[step.to] = id;
+        members.push_back(step.to);
+        reach(step.to);
+      }
     }
 
     // Outward: positive signed volume about the component's centroid.
@@ -263,8 +266,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   for (std::size_t t = 0; t < count; ++t)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t u = neighbour[3 * t + k];
-      if (u != kNone && u > t &&
-          direction(triangles[u], triangles[t][k], triangles[t][(k + 1) % 3]) == 1) {
+      if (u != kNone && u > t && disagree(static_cast<std::uint32_t>(t), k, u)) {
         ++report.conflicts;
         // Should the caller cut the seam: the unhinted one, else the later one.
         report.removed.push_back(hinted && hints[u] != 0 && hints[t] == 0
