@@ -973,23 +973,8 @@ class HoleCloser {
   {
     for (const std::uint32_t v : region)
       mark_[v] = 1;
-    const std::size_t old_size = region.size();
-    for (std::size_t i = 0; i < old_size; ++i) {
-      const std::uint32_t v = region[i];
-      for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
-           ++s) {
-        const std::uint32_t t = table_.vertex_triangles[s];
-        if (mesh_only && !in_mesh_[t])
-          continue;
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t w = table_.corners[3 * t + k];
-          if (!mark_[w]) {
-            mark_[w] = 1;
-            region.push_back(w);
-          }
-        }
-      }
-    }
+    appendTriangleNeighbours(
+        table_, mesh_only ? &in_mesh_ : nullptr, region.size(), region, mark_);
     for (const std::uint32_t v : region)
       mark_[v] = 0;
     std::sort(region.begin(), region.end());

@@ -82,4 +82,14 @@ buildTriangleTable(DelaunayFaces& faces,
 float
 circumcircleDiameter(const double* p, const double* q, const double* r);
 
+/** Appends to \a points the corners of the triangles at its first \a count points
+ * (only the triangles with \a in_mesh set, unless it is null) that \a mark does not
+ * have yet, marking them: one ring of neighbours, in the order met. */
+void
+appendTriangleNeighbours(const TriangleTable& table,
+                         const std::vector<std::uint8_t>* in_mesh,
+                         std::size_t count,
+                         std::vector<std::uint32_t>& points,
+                         std::vector<std::uint8_t>& mark);
+
 } // namespace pcl_ufm

@@ -225,19 +225,7 @@ VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
     large_[v] = 1;
     region_.push_back(v);
   }
-  for (const std::uint32_t v : points)
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
-      const std::uint32_t t = table_.vertex_triangles[s];
-      if (!in_mesh_[t])
-        continue;
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t w = table_.corners[3 * t + k];
-        if (!large_[w]) {
-          large_[w] = 1;
-          region_.push_back(w);
-        }
-      }
-    }
+  appendTriangleNeighbours(table_, &in_mesh_, points.size(), region_, large_);
   for (const std::uint32_t v : region_)
     forEachCellAt(table_, v, [this](std::uint32_t name) {
       if (node_[name] == kNoCell) {
@@ -255,19 +243,10 @@ VolumeLabeller::collectBand()
   // outside them (kBeyond), and then only tells the node on its other side where the
   // surface is.
   for (const std::uint32_t v : region_) {
-    if (!band_[v]) {
-      band_[v] = 1;
-      band_points_.push_back(v);
-    }
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
-        if (!band_[w]) {
-          band_[w] = 1;
-          band_points_.push_back(w);
-        }
-      }
+    band_[v] = 1;
+    band_points_.push_back(v);
   }
+  appendTriangleNeighbours(table_, nullptr, band_points_.size(), band_points_, band_);
   std::sort(band_points_.begin(), band_points_.end());
   for (const std::uint32_t v : band_points_)
     for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
