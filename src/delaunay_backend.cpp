@@ -109,12 +109,15 @@ insertInParallel(const std::vector<double>& xyz,
 }
 #endif
 
-/** Each finite face of \a triangulation once, with the vertices opposite it in its two
- * cells, into \a faces. */
+/** The dimension of \a triangulation and, when it is 3, each finite face once with the
+ * vertices opposite it in its two cells, into \a faces. */
 template <typename Triangulation>
 void
 extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
 {
+  faces.dimension = triangulation.dimension();
+  if (faces.dimension < 3)
+    return;
   const std::size_t facet_count = triangulation.number_of_finite_facets();
   faces.corners.reserve(3 * facet_count);
   std::vector<std::uint32_t>& opposite = faces.opposite;
@@ -157,9 +160,7 @@ triangulateAndExtract(const std::vector<double>& xyz,
     ParallelDelaunay triangulation(&locks);
     if (!insertInParallel(xyz, triangulation, threads, progress))
       return false;
-    faces.dimension = triangulation.dimension();
-    if (faces.dimension == 3)
-      extractFaces(triangulation, faces);
+    extractFaces(triangulation, faces);
     return true;
   }
 #else
@@ -168,9 +169,7 @@ triangulateAndExtract(const std::vector<double>& xyz,
   Delaunay triangulation;
   if (!insertSequentially(xyz, triangulation, progress))
     return false;
-  faces.dimension = triangulation.dimension();
-  if (faces.dimension == 3)
-    extractFaces(triangulation, faces);
+  extractFaces(triangulation, faces);
   return true;
 }
 
