@@ -77,6 +77,7 @@ add_library(pcl_ufm_core OBJECT
   src/delaunay_cells.cpp
   src/interface_repair.cpp
   src/min_cut.cpp
+  src/large_array.cpp
   src/memory_guard.cpp
   src/progress.cpp
   src/reconstruct_surface.cpp

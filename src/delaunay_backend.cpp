@@ -120,7 +120,7 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
     return;
   const std::size_t facet_count = triangulation.number_of_finite_facets();
   faces.corners.reserve(3 * facet_count);
-  std::vector<std::uint32_t>& opposite = faces.opposite;
+  LargeArray<std::uint32_t>& opposite = faces.opposite;
   opposite.reserve(2 * facet_count);
   using VertexHandle = typename Triangulation::Vertex_handle;
   const auto vertexIndex = [&triangulation](VertexHandle vertex) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
 #include "progress_reporter.h"
 
 #include <cstdint>
@@ -14,11 +15,11 @@ namespace pcl_ufm {
  * triangles is whatever the triangulation's iteration gave (canonicalised later). */
 struct DelaunayFaces {
   int dimension = -1;                 ///< of the triangulation: 3 unless degenerate
-  std::vector<std::uint32_t> corners; ///< 3 per triangle, ascending within a triangle
-  std::vector<std::uint8_t> gabriel;  ///< 1 per triangle: its diametral ball is empty
+  LargeArray<std::uint32_t> corners; ///< 3 per triangle, ascending within a triangle
+  LargeArray<std::uint8_t> gabriel;  ///< 1 per triangle: its diametral ball is empty
   /** 2 per triangle: the vertices opposite it in its two tetrahedra (kNoOppositeVertex
    * for the infinite one). */
-  std::vector<std::uint32_t> opposite;
+  LargeArray<std::uint32_t> opposite;
   bool cancelled = false;             ///< progress said stop: faces are left empty
 };
 

@@ -56,14 +56,14 @@ insideDiametralSphere(const double* p, const double* q, const double* r, const d
          CGAL::ON_BOUNDED_SIDE;
 }
 
-std::vector<std::uint8_t>
+LargeArray<std::uint8_t>
 gabrielFlags(const std::vector<double>& xyz,
-             const std::vector<std::uint32_t>& corners,
-             const std::vector<std::uint32_t>& opposite,
+             const LargeArray<std::uint32_t>& corners,
+             const LargeArray<std::uint32_t>& opposite,
              unsigned int threads)
 {
   const std::int64_t count = static_cast<std::int64_t>(corners.size() / 3);
-  std::vector<std::uint8_t> gabriel(static_cast<std::size_t>(count), 0);
+  LargeArray<std::uint8_t> gabriel(static_cast<std::size_t>(count), 0);
 #pragma omp parallel for schedule(static, 4096) \
     num_threads(threads == 0 ? 1 : static_cast<int>(threads))
   for (std::int64_t f = 0; f < count; ++f) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -21,10 +23,10 @@ insideDiametralSphere(const double* p, const double* q, const double* r, const d
  * of its two opposite vertices (opposite[2f], opposite[2f+1], kNoOppositeVertex for the
  * infinite one) lies inside its diametral sphere: CGAL's is_Gabriel, on flat arrays
  * and across \a threads. */
-std::vector<std::uint8_t>
+LargeArray<std::uint8_t>
 gabrielFlags(const std::vector<double>& xyz,
-             const std::vector<std::uint32_t>& corners,
-             const std::vector<std::uint32_t>& opposite,
+             const LargeArray<std::uint32_t>& corners,
+             const LargeArray<std::uint32_t>& opposite,
              unsigned int threads);
 
 } // namespace pcl_ufm

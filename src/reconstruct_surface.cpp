@@ -266,7 +266,7 @@ runPipeline(const PointView& points,
   // What only the iterations needed goes before the closing, whose volumetric step is
   // the later peak (at 1M points: 148 MB of slots, 37 MB of umbrellas, 12 MB of index).
   matching.releaseUmbrellas();
-  std::vector<std::uint32_t>().swap(table.triangle_slots);
+  LargeArray<std::uint32_t>().swap(table.triangle_slots);
   matching.setGeometricIndex(nullptr);
   std::vector<std::uint8_t>().swap(geometric);
   // Outward sides known from the volumetric step (empty: none), for the orientation.

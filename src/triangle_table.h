@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -17,26 +19,26 @@ struct TriangleTable {
   std::uint32_t vertex_count = 0;
 
   // --- per triangle t ---
-  std::vector<std::uint32_t> corners; ///< 3t..3t+2, ascending
-  std::vector<float> size;            ///< diameter of the circumcircle (2R); inf if flat
-  std::vector<std::uint8_t> gabriel;  ///< 1: Gabriel face
+  LargeArray<std::uint32_t> corners; ///< 3t..3t+2, ascending
+  LargeArray<float> size;            ///< diameter of the circumcircle (2R); inf if flat
+  LargeArray<std::uint8_t> gabriel;  ///< 1: Gabriel face
   /** 2t, 2t + 1: the vertices opposite t in its two Delaunay tetrahedra, lower first
    * (kNoOppositeVertex, the infinite one, last); empty when the faces came without
    * them. */
-  std::vector<std::uint32_t> opposite;
+  LargeArray<std::uint32_t> opposite;
   /** Edge number of each side: 3t + 0 = (c0,c1), 3t + 1 = (c0,c2), 3t + 2 = (c1,c2). */
-  std::vector<std::uint32_t> triangle_edges;
+  LargeArray<std::uint32_t> triangle_edges;
   /** Slot (position in vertex_triangles) of the triangle at each of its corners. */
-  std::vector<std::uint32_t> triangle_slots;
+  LargeArray<std::uint32_t> triangle_slots;
 
   // --- per vertex v: the Delaunay triangle set D(v), ascending triangle number ---
-  std::vector<std::uint32_t> vertex_offsets;   ///< vertex_count + 1 entries
-  std::vector<std::uint32_t> vertex_triangles; ///< 3 * triangle count entries
+  LargeArray<std::uint32_t> vertex_offsets;   ///< vertex_count + 1 entries
+  LargeArray<std::uint32_t> vertex_triangles; ///< 3 * triangle count entries
 
   // --- per edge e (a < b): the triangles on it, ascending ---
-  std::vector<std::uint32_t> edge_vertices;  ///< 2e, 2e + 1
-  std::vector<std::uint32_t> edge_offsets;   ///< edge count + 1 entries
-  std::vector<std::uint32_t> edge_triangles;
+  LargeArray<std::uint32_t> edge_vertices;  ///< 2e, 2e + 1
+  LargeArray<std::uint32_t> edge_offsets;   ///< edge count + 1 entries
+  LargeArray<std::uint32_t> edge_triangles;
 
   std::size_t
   triangleCount() const

@@ -33,7 +33,7 @@ expectSameAsCgal(const std::vector<double>& xyz, unsigned int threads = 2)
                         static_cast<std::uint32_t>(i));
   Delaunay triangulation(points.begin(), points.end());
   EXPECT_EQ(triangulation.dimension(), 3);
-  std::vector<std::uint32_t> corners, opposite;
+  pcl_ufm::LargeArray<std::uint32_t> corners, opposite;
   std::vector<std::uint8_t> expected;
   for (auto facet = triangulation.finite_facets_begin();
        facet != triangulation.finite_facets_end();
@@ -53,7 +53,7 @@ expectSameAsCgal(const std::vector<double>& xyz, unsigned int threads = 2)
         index(cell->neighbor(i)->vertex(triangulation.mirror_index(cell, i))));
     expected.push_back(triangulation.is_Gabriel(cell, i) ? 1 : 0);
   }
-  const std::vector<std::uint8_t> flags =
+  const pcl_ufm::LargeArray<std::uint8_t> flags =
       pcl_ufm::gabrielFlags(xyz, corners, opposite, threads);
   EXPECT_EQ(flags.size(), expected.size());
   std::size_t differences = 0;
