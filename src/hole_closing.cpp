@@ -2,6 +2,7 @@
 #include "hole_closing.h"
 
 #include "patch_topology.h"
+#include "surface_points.h"
 
 #include <algorithm>
 
@@ -15,50 +16,6 @@ namespace pcl_ufm {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
-
-/** A component with fewer points than 1 / kSmallComponentRatio of the largest one is a
- * small component. */
-constexpr std::uint32_t kSmallComponentRatio = 100;
-
-/** Whether link edges (pairs of the other two corners of a point's triangles) form one
- * simple cycle. \a ends is scratch. */
-bool
-isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
-           std::vector<std::uint32_t>& ends)
-{
-  if (link.size() < 3)
-    return false;
-  ends.clear();
-  for (const auto& edge : link) {
-    ends.push_back(edge.first);
-    ends.push_back(edge.second);
-  }
-  std::sort(ends.begin(), ends.end());
-  // Every node of a cycle has degree exactly 2, and there are as many nodes as edges.
-  for (std::size_t i = 0; i < ends.size(); i += 2)
-    if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
-      return false;
-  // Connected: walk from the first edge.
-  const std::size_t count = link.size();
-  std::vector<char> used(count, 0);
-  std::uint32_t node = link[0].second;
-  used[0] = 1;
-  std::size_t walked = 1;
-  while (true) {
-    std::size_t next = count;
-    for (std::size_t i = 0; i < count; ++i)
-      if (!used[i] && (link[i].first == node || link[i].second == node)) {
-        next = i;
-        break;
-      }
-    if (next == count)
-      break;
-    used[next] = 1;
-    ++walked;
-    node = link[next].first == node ? link[next].second : link[next].first;
-  }
-  return walked == count;
-}
 
 /** One region as an exact problem, solved by backtracking. */
 class RegionSolver {
@@ -828,77 +785,6 @@ class RegionSolver {
   std::size_t sat_conflicts_left_;  ///< over all regions: bounds the whole closing
 };
 
-} // namespace
-
-std::vector<std::uint32_t>
-smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
-{
-  // Components of mesh triangles joined across edges, by union-find over the edges.
-  const std::size_t triangle_count = table.triangleCount();
-  std::vector<std::uint32_t> parent(triangle_count);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (std::size_t e = 0; e < table.edgeCount(); ++e) {
-    std::uint32_t first = kNone;
-    for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i) {
-      const std::uint32_t t = table.edge_triangles[i];
-      if (!in_mesh[t])
-        continue;
-      if (first == kNone)
-        first = t;
-      else {
-        const std::uint32_t a = find(first), b = find(t);
-        parent[std::max(a, b)] = std::min(a, b);
-      }
-    }
-  }
-  // Points per component (a point is counted in the component of each triangle at it).
-  std::vector<std::uint32_t> points_in(triangle_count, 0);
-  std::vector<std::uint32_t> component_of_point(table.vertex_count, kNone);
-  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
-    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
-      const std::uint32_t t = table.vertex_triangles[s];
-      if (in_mesh[t]) {
-        component_of_point[v] = find(t);
-        ++points_in[component_of_point[v]];
-        break;
-      }
-    }
-  const std::uint32_t largest = *std::max_element(points_in.begin(), points_in.end());
-  std::vector<std::uint32_t> small;
-  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
-    if (component_of_point[v] != kNone &&
-        points_in[component_of_point[v]] * kSmallComponentRatio < largest)
-      small.push_back(v);
-  return small;
-}
-
-bool
-isClosedDisc(const TriangleTable& table,
-             const std::vector<std::uint8_t>& in_mesh,
-             std::uint32_t v)
-{
-  // Called for every point: keep the scratch.
-  thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-  thread_local std::vector<std::uint32_t> ends;
-  link.clear();
-  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
-    const std::uint32_t t = table.vertex_triangles[s];
-    if (!in_mesh[t])
-      continue;
-    std::uint32_t a, b;
-    table.otherCorners(t, v, a, b);
-    link.emplace_back(a, b);
-  }
-  return isOneCycle(link, ends);
-}
-
-namespace {
-
 /** Closing over one mesh: each cluster of open points solved as one region. */
 class HoleCloser {
  public:
@@ -922,19 +808,17 @@ class HoleCloser {
   run()
   {
     const std::uint32_t n = table_.vertex_count;
-    std::size_t bad_before = 0;
-    for (std::uint32_t v = 0; v < n; ++v) {
-      bad_[v] = isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
-      bad_before += bad_[v];
-    }
     // Small closed pieces beside the surface (a tetrahedron's four faces all matched,
     // say) hold points that the surface needs: their points count as open, so their
     // triangles are free to go in the region that takes them.
-    const std::vector<std::uint32_t> small = smallComponentPoints(table_, in_mesh_);
-    report_.small_component_points = small.size();
-    for (const std::uint32_t v : small) {
-      bad_before += bad_[v] ? 0 : 1;
-      bad_[v] = 1;
+    std::size_t bad_before = 0;
+    {
+      const SurfacePoints surface = surfacePoints(table_, in_mesh_);
+      report_.small_component_points = surface.small_count;
+      for (std::uint32_t v = 0; v < n; ++v) {
+        bad_[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
+        bad_before += bad_[v];
+      }
     }
     if (bad_before > 0)
       closeClusters();
@@ -944,7 +828,7 @@ class HoleCloser {
       if (bad_[v])
         report_.unclosed_points += isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
     if (report_.regions > 0)
-      report_.small_component_points_left = smallComponentPoints(table_, in_mesh_).size();
+      report_.small_component_points_left = surfacePoints(table_, in_mesh_).small_count;
     const std::size_t bad_after =
         report_.unclosed_points + report_.small_component_points_left;
     report_.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;

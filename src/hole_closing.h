@@ -73,15 +73,4 @@ closeHoles(const TriangleTable& table,
            const ClosingLimits& limits = ClosingLimits(),
            const StageProgress& progress = {});
 
-/** Points on small components of the mesh: fewer than 1% of the largest component's
- * points (edge-connected components). */
-std::vector<std::uint32_t>
-smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
-
-/** Whether the mesh triangles at v form exactly one closed fan. */
-bool
-isClosedDisc(const TriangleTable& table,
-             const std::vector<std::uint8_t>& in_mesh,
-             std::uint32_t v);
-
 } // namespace pcl_ufm

@@ -2,7 +2,7 @@
 #include "interface_repair.h"
 
 #include "delaunay_cells.h"
-#include "hole_closing.h"
+#include "surface_points.h"
 
 #include <algorithm>
 

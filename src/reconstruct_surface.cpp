@@ -8,6 +8,7 @@
 #include "orientation.h"
 #include "point_normals.h"
 #include "progress_reporter.h"
+#include "surface_points.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
 #include "usable_points.h"
@@ -321,12 +322,13 @@ runPipeline(const PointView& points,
   statistics.seam_removed_triangles = orientation.removed.size();
   // Closed pieces beside the surface (far outliers closed among themselves, say): a
   // watertight mesh with them is still not one surface through the cloud.
-  statistics.small_component_points = smallComponentPoints(table, in_mesh).size();
   // Judged on the final mesh, so that seam cuts and the closing's removals count: the
   // open points are the unclosed ones.
+  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  statistics.small_component_points = surface.small_count;
   statistics.point_status.assign(points.count, PointStatus::not_used);
   for (std::uint32_t v = 0; v < table.vertex_count; ++v) {
-    const bool closed = isClosedDisc(table, in_mesh, v);
+    const bool closed = surface.closed[v] != 0;
     statistics.unclosed_points += closed ? 0 : 1;
     statistics.point_status[usable.source_index[v]] =
         !closed ? PointStatus::open

@@ -7,6 +7,7 @@
 #include "interface_repair.h"
 #include "min_cut.h"
 #include "orientation.h"
+#include "surface_points.h"
 
 #include <algorithm>
 #include <array>
@@ -448,10 +449,11 @@ closeLargeRegionsByVolume(const TriangleTable& table,
 
   // Open points, and their clusters (joined by Delaunay edges) that are large.
   std::vector<std::uint8_t> open(n, 0);
-  for (std::uint32_t v = 0; v < n; ++v)
-    open[v] = isClosedDisc(table, in_mesh, v) ? 0 : 1;
-  for (const std::uint32_t v : smallComponentPoints(table, in_mesh))
-    open[v] = 1;
+  {
+    const SurfacePoints surface = surfacePoints(table, in_mesh);
+    for (std::uint32_t v = 0; v < n; ++v)
+      open[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
+  }
   std::vector<std::vector<std::uint32_t>> clusters;
   {
     std::vector<std::uint8_t> seen(n, 0);

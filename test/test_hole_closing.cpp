@@ -3,6 +3,7 @@
 #include "delaunay_backend.h"
 #include "hole_closing.h"
 #include "orientation.h"
+#include "surface_points.h"
 #include "test_support.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"

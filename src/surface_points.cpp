@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "surface_points.h"
+
+#include "disjoint_sets.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+
+/** A component with fewer points than 1 / kSmallComponentRatio of the largest one is a
+ * small component. */
+constexpr std::uint32_t kSmallComponentRatio = 100;
+
+/** The link of \a v in the mesh: the other two corners of each mesh triangle at v, and
+ * (when \a triangles is given) those triangles, in the order of v's list. */
+void
+collectLink(const TriangleTable& table,
+            const std::vector<std::uint8_t>& in_mesh,
+            std::uint32_t v,
+            std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+            std::vector<std::uint32_t>* triangles)
+{
+  link.clear();
+  if (triangles != nullptr)
+    triangles->clear();
+  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    if (!in_mesh[t])
+      continue;
+    std::uint32_t a, b;
+    table.otherCorners(t, v, a, b);
+    link.emplace_back(a, b);
+    if (triangles != nullptr)
+      triangles->push_back(t);
+  }
+}
+
+/** Points whose component (by the first mesh triangle at each point, kNone for none)
+ * holds fewer than 1 / kSmallComponentRatio of the largest one's points. */
+std::vector<std::uint32_t>
+smallOnes(DisjointSets& components,
+          const std::vector<std::uint32_t>& first_triangle,
+          std::size_t triangle_count)
+{
+  const auto n = static_cast<std::uint32_t>(first_triangle.size());
+  LargeArray<std::uint32_t> points_in(triangle_count, 0);
+  std::vector<std::uint32_t> component_of_point(n, kNone);
+  std::uint32_t largest = 0;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (first_triangle[v] != kNone) {
+      component_of_point[v] = components.find(first_triangle[v]);
+      largest = std::max(largest, ++points_in[component_of_point[v]]);
+    }
+  std::vector<std::uint32_t> small;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (component_of_point[v] != kNone &&
+        points_in[component_of_point[v]] * kSmallComponentRatio < largest)
+      small.push_back(v);
+  return small;
+}
+
+} // namespace
+
+bool
+isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+           std::vector<std::uint32_t>& ends)
+{
+  if (link.size() < 3)
+    return false;
+  ends.clear();
+  for (const auto& edge : link) {
+    ends.push_back(edge.first);
+    ends.push_back(edge.second);
+  }
+  std::sort(ends.begin(), ends.end());
+  // Every node of a cycle has degree exactly 2, and there are as many nodes as edges.
+  for (std::size_t i = 0; i < ends.size(); i += 2)
+    if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
+      return false;
+  // Connected: walk from the first edge (scratch kept: called for every point).
+  const std::size_t count = link.size();
+  thread_local std::vector<std::uint8_t> used;
+  used.assign(count, 0);
+  std::uint32_t node = link[0].second;
+  used[0] = 1;
+  std::size_t walked = 1;
+  while (true) {
+    std::size_t next = count;
+    for (std::size_t i = 0; i < count; ++i)
+      if (!used[i] && (link[i].first == node || link[i].second == node)) {
+        next = i;
+        break;
+      }
+    if (next == count)
+      break;
+    used[next] = 1;
+    ++walked;
+    node = link[next].first == node ? link[next].second : link[next].first;
+  }
+  return walked == count;
+}
+
+bool
+isClosedDisc(const TriangleTable& table,
+             const std::vector<std::uint8_t>& in_mesh,
+             std::uint32_t v)
+{
+  // Called for every point: keep the scratch.
+  thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  thread_local std::vector<std::uint32_t> ends;
+  collectLink(table, in_mesh, v, link, nullptr);
+  return isOneCycle(link, ends);
+}
+
+std::vector<std::uint32_t>
+smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  const SurfacePoints points = surfacePoints(table, in_mesh);
+  std::vector<std::uint32_t> small;
+  small.reserve(points.small_count);
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+    if (points.small[v])
+      small.push_back(v);
+  return small;
+}
+
+SurfacePoints
+surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  const std::uint32_t n = table.vertex_count;
+  SurfacePoints result;
+  result.closed.assign(n, 0);
+  result.small.assign(n, 0);
+  // Components of mesh triangles joined across edges: at each point v, the triangles
+  // on an edge (v, w) with w > v are joined, so that each edge is seen once.
+  DisjointSets components(table.triangleCount());
+  std::vector<std::uint32_t> first_triangle(n, kNone);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  std::vector<std::uint32_t> triangles, ends;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    collectLink(table, in_mesh, v, link, &triangles);
+    if (triangles.empty()) {
+      ++result.open_count;
+      continue;
+    }
+    first_triangle[v] = triangles[0];
+    result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
+    result.open_count += result.closed[v] ? 0 : 1;
+    for (std::size_t i = 1; i < link.size(); ++i)
+      for (const std::uint32_t w : {link[i].first, link[i].second}) {
+        if (w < v)
+          continue;
+        for (std::size_t j = 0; j < i; ++j)
+          if (link[j].first == w || link[j].second == w) {
+            components.join(triangles[i], triangles[j]);
+            break;
+          }
+      }
+  }
+  for (const std::uint32_t v : smallOnes(components, first_triangle, table.triangleCount())) {
+    result.small[v] = 1;
+    ++result.small_count;
+  }
+  return result;
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "triangle_table.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** Whether link edges (pairs of the other two corners of a point's triangles) form one
+ * simple cycle. \a ends is scratch. */
+bool
+isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+           std::vector<std::uint32_t>& ends);
+
+/** Whether the mesh triangles at v form exactly one closed fan. */
+bool
+isClosedDisc(const TriangleTable& table,
+             const std::vector<std::uint8_t>& in_mesh,
+             std::uint32_t v);
+
+/** Points on small components of the mesh: fewer than 1% of the largest component's
+ * points (edge-connected components; a point counts in the component of its first mesh
+ * triangle). Ascending. */
+std::vector<std::uint32_t>
+smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+
+/** Per point of a mesh: isClosedDisc and smallComponentPoints, in one pass over the
+ * points' triangles (the closing and the output need both, for every point). */
+struct SurfacePoints {
+  std::vector<std::uint8_t> closed; ///< 1: the point's mesh triangles are one closed fan
+  std::vector<std::uint8_t> small;  ///< 1: on a small component
+  std::size_t small_count = 0;
+  std::size_t open_count = 0;       ///< points not closed
+};
+
+SurfacePoints
+surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+
+} // namespace pcl_ufm
