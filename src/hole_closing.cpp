@@ -851,17 +851,49 @@ class HoleCloser {
   }
 
   /** Adds to \a region the corners of the triangles at its points: mesh triangles only
-   * (the ring around a hole) or all Delaunay triangles. */
+   * (the ring around a hole) or all Delaunay triangles. A point without mesh triangles
+   * and without a Delaunay triangle inside the region has no ring and no way to a
+   * solution: it gets its Delaunay neighbours either way. */
   void
   growRegion(std::vector<std::uint32_t>& region, bool mesh_only)
   {
     for (const std::uint32_t v : region)
       mark_[v] = 1;
-    appendTriangleNeighbours(
-        table_, mesh_only ? &in_mesh_ : nullptr, region.size(), region, mark_);
+    const std::size_t count = region.size();
+    if (mesh_only) {
+      lonely_.clear();
+      for (std::size_t i = 0; i < count; ++i)
+        if (!hasMeshTriangle(region[i]) && !hasTriangleInRegion(region[i]))
+          lonely_.push_back(region[i]);
+      const std::size_t lonely_count = lonely_.size();
+      appendTriangleNeighbours(table_, nullptr, lonely_count, lonely_, mark_);
+      region.insert(region.end(), lonely_.begin() + lonely_count, lonely_.end());
+    }
+    appendTriangleNeighbours(table_, mesh_only ? &in_mesh_ : nullptr, count, region, mark_);
     for (const std::uint32_t v : region)
       mark_[v] = 0;
     std::sort(region.begin(), region.end());
+  }
+
+  /** Whether a Delaunay triangle at v has all its corners marked (in the region). */
+  bool
+  hasTriangleInRegion(std::uint32_t v) const
+  {
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
+      const std::uint32_t* c = &table_.corners[3 * table_.vertex_triangles[s]];
+      if (mark_[c[0]] && mark_[c[1]] && mark_[c[2]])
+        return true;
+    }
+    return false;
+  }
+
+  bool
+  hasMeshTriangle(std::uint32_t v) const
+  {
+    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s)
+      if (in_mesh_[table_.vertex_triangles[s]])
+        return true;
+    return false;
   }
 
   /** The piece of open points around \a seed, breadth first over Delaunay edges, of at
@@ -952,6 +984,7 @@ class HoleCloser {
   RegionSolver solver_;
   std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
   std::vector<std::uint8_t> mark_; ///< scratch of growRegion
+  std::vector<std::uint32_t> lonely_; ///< scratch of growRegion
 };
 
 } // namespace

@@ -83,7 +83,10 @@ INSTANTIATE_TEST_SUITE_P(
                       ShapeCase{Shape::double_torus, 8000, 0.10, 4},
                       ShapeCase{Shape::bumpy_sphere, 8000, 0.10, 4},
                       ShapeCase{Shape::sphere, 8000, 0.20, 5},
-                      ShapeCase{Shape::torus, 8000, 0.20, 5}),
+                      ShapeCase{Shape::torus, 8000, 0.20, 5},
+                      // An open point whose every Delaunay triangle leaves the region
+                      // around it: the region must grow over its Delaunay neighbours.
+                      ShapeCase{Shape::double_torus, 20000, 0.10, 4}),
     caseName);
 
 TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)
