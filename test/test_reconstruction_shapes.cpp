@@ -29,6 +29,30 @@ caseName(const ::testing::TestParamInfo<ShapeCase>& info)
   return name;
 }
 
+/** One watertight, manifold, outward surface of genus \a genus through every point, of
+ * Delaunay triangles only. */
+void
+expectOneClosedSurface(const std::vector<float>& xyz,
+                       const std::vector<pcl_ufm::Triangle>& triangles,
+                       int genus)
+{
+  const std::size_t points = xyz.size() / 3;
+  const auto topology = pcl_ufm::computeMeshTopology(triangles, points);
+  EXPECT_EQ(topology.unused_vertices, 0u);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(topology.non_manifold_vertices, 0u);
+  EXPECT_EQ(topology.boundary_edges, 0u);
+  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(topology.connected_components, 1u);
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(topology.genus, genus);
+  // A closed triangulated surface of genus g on n vertices has 2n + 4(g - 1) faces.
+  EXPECT_EQ(static_cast<long>(triangles.size()),
+            2 * static_cast<long>(points) + 4 * (genus - 1));
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+}
+
 class ClosedShape : public ::testing::TestWithParam<ShapeCase> {};
 
 TEST_P(ClosedShape, WatertightManifoldDelaunayOrientedWithTheRightGenus)
@@ -40,21 +64,7 @@ TEST_P(ClosedShape, WatertightManifoldDelaunayOrientedWithTheRightGenus)
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
 
-  const auto topology = pcl_ufm::computeMeshTopology(triangles, c.points);
-  EXPECT_EQ(topology.unused_vertices, 0u);
-  EXPECT_EQ(topology.non_manifold_edges, 0u);
-  EXPECT_EQ(topology.non_manifold_vertices, 0u);
-  EXPECT_EQ(topology.boundary_edges, 0u);
-  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
-  EXPECT_EQ(topology.connected_components, 1u);
-  EXPECT_TRUE(topology.watertight);
-  EXPECT_EQ(topology.genus, pcl_ufm::samples::shapeGenus(c.shape));
-  // A closed triangulated surface of genus g on n vertices has 2n + 4(g - 1) faces.
-  EXPECT_EQ(static_cast<long>(triangles.size()),
-            2 * static_cast<long>(c.points) +
-                4 * (pcl_ufm::samples::shapeGenus(c.shape) - 1));
-  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
-  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+  expectOneClosedSurface(xyz, triangles, pcl_ufm::samples::shapeGenus(c.shape));
   EXPECT_EQ(statistics.triangles, triangles.size());
   EXPECT_EQ(statistics.orientation_conflicts, 0u);
   EXPECT_EQ(statistics.usable_points, c.points);
@@ -88,6 +98,22 @@ INSTANTIATE_TEST_SUITE_P(
                       // around it: the region must grow over its Delaunay neighbours.
                       ShapeCase{Shape::double_torus, 20000, 0.10, 4}),
     caseName);
+
+TEST(ReconstructionShapes, RegionsTheExactClosingCannotSolveGoThroughTheVolumeAgain)
+{
+  // At a fifth of the spacing in noise, one region of this pebble has no manifold fill
+  // of its own triangles at any growth (90 points stayed open before the retry).
+  const std::vector<float> xyz =
+      t::sampleCoordinates(Shape::pebble_with_hole, 20000, 0.20, 4);
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  EXPECT_GT(statistics.volumetric_retry_regions, 0u);
+  EXPECT_EQ(statistics.unclosed_regions, 0u);
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+  EXPECT_EQ(statistics.small_component_points, 0u);
+  expectOneClosedSurface(xyz, triangles, 1);
+}
 
 TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)
 {

@@ -94,6 +94,10 @@ struct ReconstructionStatistics {
   /** Batches of about 150,000 points the volumetric step labelled one after the other
    * (its memory bound; a larger cluster is cut into pieces). */
   std::size_t volumetric_batches = 0;
+  /** Clusters the regions below left open that went through the volume a second time
+   * (any size; their points and batches are counted above), the regions then closed
+   * again. 0 when the first closing left nothing open. */
+  std::size_t volumetric_retry_regions = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing

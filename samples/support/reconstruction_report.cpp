@@ -55,6 +55,7 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("volumetric regions: %zu\n", s.volumetric_regions);
   std::printf("volumetric points: %zu\n", s.volumetric_points);
   std::printf("volumetric batches: %zu\n", s.volumetric_batches);
+  std::printf("volumetric retry regions: %zu\n", s.volumetric_retry_regions);
   std::printf("closing regions: %zu\n", s.closing_regions);
   std::printf("closed regions: %zu\n", s.closed_regions);
   std::printf("unclosed regions: %zu\n", s.unclosed_regions);
