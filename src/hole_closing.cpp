@@ -5,6 +5,7 @@
 #include "surface_points.h"
 
 #include <algorithm>
+#include <cmath>
 
 #ifdef PCL_UFM_HAVE_CADICAL
 #include <cadical.hpp>
@@ -802,6 +803,7 @@ class HoleCloser {
   , solver_(table, indices, in_mesh, limits)
   , bad_(table.vertex_count, 0)
   , mark_(table.vertex_count, 0)
+  , indices_(indices)
   {}
 
   void
@@ -875,6 +877,63 @@ class HoleCloser {
     std::sort(region.begin(), region.end());
   }
 
+  /** Whether \a test(t, beyond) holds for a Delaunay triangle t at a point of \a region,
+   * beyond telling whether t has a corner outside the region. */
+  template <class Test>
+  bool
+  anyTriangleAt(const std::vector<std::uint32_t>& region, Test test)
+  {
+    for (const std::uint32_t v : region)
+      mark_[v] = 1;
+    bool found = false;
+    for (std::size_t i = 0; i < region.size() && !found; ++i) {
+      const std::uint32_t v = region[i];
+      for (std::uint32_t s = table_.vertex_offsets[v];
+           s < table_.vertex_offsets[v + 1] && !found;
+           ++s) {
+        const std::uint32_t t = table_.vertex_triangles[s];
+        const std::uint32_t* c = &table_.corners[3 * t];
+        found = test(t, !(mark_[c[0]] && mark_[c[1]] && mark_[c[2]]));
+      }
+    }
+    for (const std::uint32_t v : region)
+      mark_[v] = 0;
+    return found;
+  }
+
+  /** Whether a mesh triangle at a point of \a region has a corner beyond it. */
+  bool
+  meetsTheSurface(const std::vector<std::uint32_t>& region)
+  {
+    return anyTriangleAt(region, [this](std::uint32_t t, bool beyond) {
+      return beyond && in_mesh_[t];
+    });
+  }
+
+  /** Whether a Delaunay triangle from \a region to a point beyond it is at most
+   * kNearSizeFactor times the median size of the matched triangles. */
+  bool
+  isNearOtherPoints(const std::vector<std::uint32_t>& region)
+  {
+    constexpr float kNearSizeFactor = 4.0f;
+    if (typical_size_ < 0.0f) {
+      std::vector<float> sizes;
+      for (std::size_t t = 0; t < in_mesh_.size(); ++t)
+        if (indices_.absolute(static_cast<std::uint32_t>(t)) == 3 &&
+            std::isfinite(table_.size[t]))
+          sizes.push_back(table_.size[t]);
+      typical_size_ = 0.0f;
+      if (!sizes.empty()) {
+        std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+        typical_size_ = sizes[sizes.size() / 2];
+      }
+    }
+    const float limit = kNearSizeFactor * typical_size_;
+    return anyTriangleAt(region, [this, limit](std::uint32_t t, bool beyond) {
+      return beyond && table_.size[t] <= limit;
+    });
+  }
+
   /** Whether a Delaunay triangle at v has all its corners marked (in the region). */
   bool
   hasTriangleInRegion(std::uint32_t v) const
@@ -932,6 +991,19 @@ class HoleCloser {
   bool
   closeRegion(std::vector<std::uint32_t>& region)
   {
+    // A cluster that meets no mesh triangle beyond it (a small closed piece on its own)
+    // could only be solved as a piece of its own again: when it is near other points
+    // (a Delaunay triangle to them of a typical size), it first grows over its Delaunay
+    // neighbours until it meets the surface around it. Far outliers closed among
+    // themselves stay a piece of their own, which the statistics report.
+    for (int step = 0; step < limits_.growth_steps && !meetsTheSurface(region) &&
+                    isNearOtherPoints(region);
+         ++step) {
+      const std::size_t before = region.size();
+      growRegion(region, false);
+      if (region.size() == before)
+        break;
+    }
     for (int step = 0; step <= limits_.growth_steps; ++step) {
       RegionSolver::Result result;
       if (trySolve(region, result))
@@ -985,6 +1057,8 @@ class HoleCloser {
   std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
   std::vector<std::uint8_t> mark_; ///< scratch of growRegion
   std::vector<std::uint32_t> lonely_; ///< scratch of growRegion
+  const MatchingIndices& indices_;
+  float typical_size_ = -1.0f; ///< median size of the matched triangles; -1: not yet
 };
 
 } // namespace

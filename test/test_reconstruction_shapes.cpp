@@ -115,6 +115,20 @@ TEST(ReconstructionShapes, RegionsTheExactClosingCannotSolveGoThroughTheVolumeAg
   expectOneClosedSurface(xyz, triangles, 1);
 }
 
+TEST(ReconstructionShapes, SmallClosedPiecesAreStitchedIntoTheSurface)
+{
+  // At 30% of the spacing in noise the matching builds tetrahedron-like bubbles beside
+  // the surface: a cluster of their points alone is "solved" by the bubble itself
+  // unless it is first grown until it meets the surface.
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 20000, 0.30, 5);
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  EXPECT_EQ(statistics.small_component_points, 0u);
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+  expectOneClosedSurface(xyz, triangles, 0);
+}
+
 TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)
 {
   const std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 3000, 0.0, 5);
