@@ -826,11 +826,12 @@ class HoleCloser {
       closeClusters();
     // Only the points of regions change, and solved regions are closed: what stays open
     // is among the points still marked.
-    for (std::uint32_t v = 0; v < n; ++v)
-      if (bad_[v])
-        report_.unclosed_points += isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
-    if (report_.regions > 0)
-      report_.small_component_points_left = surfacePoints(table_, in_mesh_).small_count;
+    if (bad_before > 0) {
+      const SurfacePoints surface = surfacePoints(table_, in_mesh_);
+      for (std::uint32_t v = 0; v < n; ++v)
+        report_.unclosed_points += bad_[v] && !surface.closed[v] ? 1 : 0;
+      report_.small_component_points_left = surface.small_count;
+    }
     const std::size_t bad_after =
         report_.unclosed_points + report_.small_component_points_left;
     report_.closed_points = bad_before > bad_after ? bad_before - bad_after : 0;
@@ -916,18 +917,10 @@ class HoleCloser {
   isNearOtherPoints(const std::vector<std::uint32_t>& region)
   {
     constexpr float kNearSizeFactor = 4.0f;
-    if (typical_size_ < 0.0f) {
-      std::vector<float> sizes;
-      for (std::size_t t = 0; t < in_mesh_.size(); ++t)
-        if (indices_.absolute(static_cast<std::uint32_t>(t)) == 3 &&
-            std::isfinite(table_.size[t]))
-          sizes.push_back(table_.size[t]);
-      typical_size_ = 0.0f;
-      if (!sizes.empty()) {
-        std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-        typical_size_ = sizes[sizes.size() / 2];
-      }
-    }
+    if (typical_size_ < 0.0f)
+      typical_size_ = medianTriangleSize(table_, [this](std::size_t t) {
+        return indices_.absolute(static_cast<std::uint32_t>(t)) == 3;
+      });
     const float limit = kNearSizeFactor * typical_size_;
     return anyTriangleAt(region, [this, limit](std::uint32_t t, bool beyond) {
       return beyond && table_.size[t] <= limit;

@@ -117,18 +117,6 @@ isClosedDisc(const TriangleTable& table,
   return isOneCycle(link, ends);
 }
 
-std::vector<std::uint32_t>
-smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
-{
-  const SurfacePoints points = surfacePoints(table, in_mesh);
-  std::vector<std::uint32_t> small;
-  small.reserve(points.small_count);
-  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
-    if (points.small[v])
-      small.push_back(v);
-  return small;
-}
-
 SurfacePoints
 surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
 {
@@ -144,13 +132,10 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
   std::vector<std::uint32_t> triangles, ends;
   for (std::uint32_t v = 0; v < n; ++v) {
     collectLink(table, in_mesh, v, link, &triangles);
-    if (triangles.empty()) {
-      ++result.open_count;
+    if (triangles.empty())
       continue;
-    }
     first_triangle[v] = triangles[0];
     result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
-    result.open_count += result.closed[v] ? 0 : 1;
     for (std::size_t i = 1; i < link.size(); ++i)
       for (const std::uint32_t w : {link[i].first, link[i].second}) {
         if (w < v)

@@ -21,19 +21,14 @@ isClosedDisc(const TriangleTable& table,
              const std::vector<std::uint8_t>& in_mesh,
              std::uint32_t v);
 
-/** Points on small components of the mesh: fewer than 1% of the largest component's
- * points (edge-connected components; a point counts in the component of its first mesh
- * triangle). Ascending. */
-std::vector<std::uint32_t>
-smallComponentPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
-
-/** Per point of a mesh: isClosedDisc and smallComponentPoints, in one pass over the
- * points' triangles (the closing and the output need both, for every point). */
+/** Per point of a mesh, in one pass over the points' triangles (the closing and the
+ * output need both, for every point): isClosedDisc, and whether it lies on a small
+ * component, one with fewer than 1% of the largest component's points (edge-connected
+ * components; a point counts in the component of its first mesh triangle). */
 struct SurfacePoints {
   std::vector<std::uint8_t> closed; ///< 1: the point's mesh triangles are one closed fan
   std::vector<std::uint8_t> small;  ///< 1: on a small component
   std::size_t small_count = 0;
-  std::size_t open_count = 0;       ///< points not closed
 };
 
 SurfacePoints

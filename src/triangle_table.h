@@ -3,6 +3,8 @@
 
 #include "large_array.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -78,6 +80,22 @@ buildTriangleTable(DelaunayFaces& faces,
                    const std::vector<double>& xyz,
                    TriangleTable& table,
                    unsigned int threads = 1);
+
+/** Median size (TriangleTable::size) of the finite-sized triangles t with keep(t); 0
+ * when there are none. */
+template <class Keep>
+float
+medianTriangleSize(const TriangleTable& table, Keep keep)
+{
+  std::vector<float> sizes;
+  for (std::size_t t = 0; t < table.triangleCount(); ++t)
+    if (keep(t) && std::isfinite(table.size[t]))
+      sizes.push_back(table.size[t]);
+  if (sizes.empty())
+    return 0.0f;
+  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+  return sizes[sizes.size() / 2];
+}
 
 /** Diameter of the circle through three points (the smallest sphere through them);
  * +inf for collinear points. */

@@ -484,21 +484,10 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   if (clusters.empty())
     return report;
   // The typical face: median size of the matched triangles.
-  double typical = 0.0;
-  {
-    std::vector<float> sizes;
-    for (std::size_t t = 0; t < triangle_count; ++t)
-      if (in_mesh[t] && std::isfinite(table.size[t]))
-        sizes.push_back(table.size[t]);
-    if (sizes.empty())
-      for (std::size_t t = 0; t < triangle_count; ++t)
-        if (std::isfinite(table.size[t]))
-          sizes.push_back(table.size[t]);
-    if (sizes.empty())
-      return report;
-    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-    typical = sizes[sizes.size() / 2];
-  }
+  double typical =
+      medianTriangleSize(table, [&in_mesh](std::size_t t) { return in_mesh[t] != 0; });
+  if (!(typical > 0.0))
+    typical = medianTriangleSize(table, [](std::size_t) { return true; });
   if (!(typical > 0.0))
     return report;
 

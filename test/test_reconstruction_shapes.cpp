@@ -30,12 +30,15 @@ caseName(const ::testing::TestParamInfo<ShapeCase>& info)
 }
 
 /** One watertight, manifold, outward surface of genus \a genus through every point, of
- * Delaunay triangles only. */
+ * Delaunay triangles only, and statistics that say so. */
 void
 expectOneClosedSurface(const std::vector<float>& xyz,
                        const std::vector<pcl_ufm::Triangle>& triangles,
+                       const pcl_ufm::ReconstructionStatistics& statistics,
                        int genus)
 {
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+  EXPECT_EQ(statistics.small_component_points, 0u);
   const std::size_t points = xyz.size() / 3;
   const auto topology = pcl_ufm::computeMeshTopology(triangles, points);
   EXPECT_EQ(topology.unused_vertices, 0u);
@@ -64,14 +67,12 @@ TEST_P(ClosedShape, WatertightManifoldDelaunayOrientedWithTheRightGenus)
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
 
-  expectOneClosedSurface(xyz, triangles, pcl_ufm::samples::shapeGenus(c.shape));
+  expectOneClosedSurface(xyz, triangles, statistics, pcl_ufm::samples::shapeGenus(c.shape));
   EXPECT_EQ(statistics.triangles, triangles.size());
   EXPECT_EQ(statistics.orientation_conflicts, 0u);
   EXPECT_EQ(statistics.usable_points, c.points);
-  EXPECT_EQ(statistics.unclosed_points, 0u);
   // A closed surface sampled densely: the closing never needs to bridge a gap.
   EXPECT_EQ(statistics.closing_bridging_triangles, 0u);
-  EXPECT_EQ(statistics.small_component_points, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -110,9 +111,7 @@ TEST(ReconstructionShapes, RegionsTheExactClosingCannotSolveGoThroughTheVolumeAg
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
   EXPECT_GT(statistics.volumetric_retry_regions, 0u);
   EXPECT_EQ(statistics.unclosed_regions, 0u);
-  EXPECT_EQ(statistics.unclosed_points, 0u);
-  EXPECT_EQ(statistics.small_component_points, 0u);
-  expectOneClosedSurface(xyz, triangles, 1);
+  expectOneClosedSurface(xyz, triangles, statistics, 1);
 }
 
 TEST(ReconstructionShapes, SmallClosedPiecesAreStitchedIntoTheSurface)
@@ -124,9 +123,7 @@ TEST(ReconstructionShapes, SmallClosedPiecesAreStitchedIntoTheSurface)
   pcl_ufm::ReconstructionStatistics statistics;
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
-  EXPECT_EQ(statistics.small_component_points, 0u);
-  EXPECT_EQ(statistics.unclosed_points, 0u);
-  expectOneClosedSurface(xyz, triangles, 0);
+  expectOneClosedSurface(xyz, triangles, statistics, 0);
 }
 
 TEST(ReconstructionShapes, CleanSphereIsFullyMatchedWith2nMinus4Triangles)
