@@ -664,6 +664,12 @@ class RegionSolver {
         });
         return branch(seeds.data(), seeds.data() + seeds.size());
       }
+    // A complete fill is checked whole (every point's link, then the patch's
+    // topology): that work is charged to the budget, or a region with many complete
+    // fills that all fail the check (cospherical grids) runs far past it.
+    const std::size_t leaf_work = region_.size() + fixed_.size() + trail_.size();
+    nodes_ += leaf_work;
+    total_nodes_ += leaf_work;
     return everyPointIsADisc() && closesLikeAHole();
   }
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # run_fuzz.sh FUZZER SECONDS [WORKDIR]: a bounded libFuzzer run of fuzz_reconstruct from
-# a few structured seeds (written here, none committed). Exits non-zero on a finding
-# (crash, sanitizer report, invariant trap, an input slower than 30 s, a leak, more than
-# 4 GB); the
-# reproducer is WORKDIR/artifacts/*, to be replayed with `FUZZER FILE`.
+# a few structured seeds (written here) and the inputs of past findings
+# (test/fuzz/regressions/, one file each, named for what it caught). Exits non-zero on
+# a finding (crash, sanitizer report, invariant trap, an input slower than 30 s, a
+# leak, more than 4 GB); the reproducer is WORKDIR/artifacts/*, to be replayed with
+# `FUZZER FILE`.
 set -euo pipefail
 fuzzer=$1
 seconds=$2
@@ -39,6 +40,9 @@ seed coplanar 0 1 0 0 5 1 0 5 0 1 5 1 1 5 2 3 5 7 9 5 4 4 5
 # Decoding 2 with special values (bytes 240..255).
 seed specials 0 2 120 120 120 128 120 120 120 128 120 120 120 128 240 1 2 241 0 0 \
   243 120 120 245 245 245 128 128 128 250 128 128
+
+# Past findings, fixed: run first, as seeds, so that none comes back unnoticed.
+cp "$(dirname "$0")"/regressions/* "$work/seeds/"
 
 status=0
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} \
