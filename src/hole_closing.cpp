@@ -18,6 +18,10 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
+/** A Delaunay triangle up to this many times the median matched triangle size is near:
+ * a step along the surface, not across the volume. */
+constexpr float kNearSizeFactor = 4.0f;
+
 /** One region as an exact problem, solved by backtracking. */
 class RegionSolver {
  public:
@@ -809,6 +813,7 @@ class HoleCloser {
   , solver_(table, indices, in_mesh, limits)
   , bad_(table.vertex_count, 0)
   , mark_(table.vertex_count, 0)
+  , small_(table.vertex_count, 0)
   , indices_(indices)
   {}
 
@@ -825,6 +830,7 @@ class HoleCloser {
       report_.small_component_points = surface.small_count;
       for (std::uint32_t v = 0; v < n; ++v) {
         bad_[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
+        small_[v] = surface.small[v];
         bad_before += bad_[v];
       }
     }
@@ -862,7 +868,10 @@ class HoleCloser {
   /** Adds to \a region the corners of the triangles at its points: mesh triangles only
    * (the ring around a hole) or all Delaunay triangles. A point without mesh triangles
    * and without a Delaunay triangle inside the region has no ring and no way to a
-   * solution: it gets its Delaunay neighbours either way. */
+   * solution: it gets its Delaunay neighbours either way. A point of a small closed
+   * piece gets those of its near Delaunay triangles (see isNearOtherPoints) as well: its
+   * mesh ring is the piece, and the surface it must join is reached over Delaunay edges
+   * only (the near ones: the long ones cross the volume to far points). */
   void
   growRegion(std::vector<std::uint32_t>& region, bool mesh_only)
   {
@@ -877,6 +886,14 @@ class HoleCloser {
       const std::size_t lonely_count = lonely_.size();
       appendTriangleNeighbours(table_, nullptr, lonely_count, lonely_, mark_);
       region.insert(region.end(), lonely_.begin() + lonely_count, lonely_.end());
+      lonely_.clear();
+      for (std::size_t i = 0; i < count; ++i)
+        if (small_[region[i]])
+          lonely_.push_back(region[i]);
+      const std::size_t small_count = lonely_.size();
+      appendTriangleNeighbours(
+          table_, nullptr, small_count, lonely_, mark_, kNearSizeFactor * typicalSize());
+      region.insert(region.end(), lonely_.begin() + small_count, lonely_.end());
     }
     appendTriangleNeighbours(table_, mesh_only ? &in_mesh_ : nullptr, count, region, mark_);
     for (const std::uint32_t v : region)
@@ -917,17 +934,23 @@ class HoleCloser {
     });
   }
 
-  /** Whether a Delaunay triangle from \a region to a point beyond it is at most
-   * kNearSizeFactor times the median size of the matched triangles. */
-  bool
-  isNearOtherPoints(const std::vector<std::uint32_t>& region)
+  /** The median size of the matched triangles, computed once. */
+  float
+  typicalSize()
   {
-    constexpr float kNearSizeFactor = 4.0f;
     if (typical_size_ < 0.0f)
       typical_size_ = medianTriangleSize(table_, [this](std::size_t t) {
         return indices_.absolute(static_cast<std::uint32_t>(t)) == 3;
       });
-    const float limit = kNearSizeFactor * typical_size_;
+    return typical_size_;
+  }
+
+  /** Whether a Delaunay triangle from \a region to a point beyond it is near: at most
+   * kNearSizeFactor times the typical size. */
+  bool
+  isNearOtherPoints(const std::vector<std::uint32_t>& region)
+  {
+    const float limit = kNearSizeFactor * typicalSize();
     return anyTriangleAt(region, [this, limit](std::uint32_t t, bool beyond) {
       return beyond && table_.size[t] <= limit;
     });
@@ -1055,6 +1078,7 @@ class HoleCloser {
   RegionSolver solver_;
   std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
   std::vector<std::uint8_t> mark_; ///< scratch of growRegion
+  std::vector<std::uint8_t> small_; ///< on a small closed piece when the closing began
   std::vector<std::uint32_t> lonely_; ///< scratch of growRegion
   const MatchingIndices& indices_;
   float typical_size_ = -1.0f; ///< median size of the matched triangles; -1: not yet

@@ -176,13 +176,14 @@ appendTriangleNeighbours(const TriangleTable& table,
                          const std::vector<std::uint8_t>* in_mesh,
                          std::size_t count,
                          std::vector<std::uint32_t>& points,
-                         std::vector<std::uint8_t>& mark)
+                         std::vector<std::uint8_t>& mark,
+                         float max_size)
 {
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t v = points[i];
     for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
       const std::uint32_t t = table.vertex_triangles[s];
-      if (in_mesh != nullptr && !(*in_mesh)[t])
+      if ((in_mesh != nullptr && !(*in_mesh)[t]) || table.size[t] > max_size)
         continue;
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t w = table.corners[3 * t + k];

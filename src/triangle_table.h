@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pcl_ufm {
@@ -103,13 +104,15 @@ float
 circumcircleDiameter(const double* p, const double* q, const double* r);
 
 /** Appends to \a points the corners of the triangles at its first \a count points
- * (only the triangles with \a in_mesh set, unless it is null) that \a mark does not
- * have yet, marking them: one ring of neighbours, in the order met. */
+ * (only the triangles with \a in_mesh set, unless it is null, and of at most
+ * \a max_size) that \a mark does not have yet, marking them: one ring of neighbours, in
+ * the order met. */
 void
 appendTriangleNeighbours(const TriangleTable& table,
                          const std::vector<std::uint8_t>* in_mesh,
                          std::size_t count,
                          std::vector<std::uint32_t>& points,
-                         std::vector<std::uint8_t>& mark);
+                         std::vector<std::uint8_t>& mark,
+                         float max_size = std::numeric_limits<float>::infinity());
 
 } // namespace pcl_ufm

@@ -49,23 +49,44 @@ TEST(SharedData, RockerArmVerticesGiveAClosedGenusOneMesh)
   EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
 }
 
-TEST(SharedData, RawBunnyScanIsManifoldAndDelaunay)
+/** One closed, consistently oriented surface of Delaunay triangles through every point
+ * of \a xyz (the shared clouds have no exact duplicates). */
+void
+expectOneClosedSurfaceThroughEveryPoint(const std::vector<float>& xyz)
 {
-  std::vector<float> xyz;
-  if (!loadShared("stanford-bunny-raw/bunny_raw_merged_100k.xyz", xyz))
-    GTEST_SKIP() << "no shared data";
   pcl_ufm::ReconstructionStatistics statistics;
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed());
   const auto topology = pcl_ufm::computeMeshTopology(triangles, xyz.size() / 3);
   EXPECT_EQ(topology.non_manifold_edges, 0u);
-  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
-  EXPECT_GT(statistics.matching_percentage, 40.0);
-  // The raw scan is not closed yet (large open regions remain, see the statistics),
-  // but what is output is consistently oriented: non-orientable seams are cut.
+  EXPECT_EQ(topology.non_manifold_vertices, 0u);
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(topology.connected_components, 1u);
+  EXPECT_EQ(topology.unused_vertices, 0u);
   EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+  EXPECT_EQ(statistics.small_component_points, 0u);
   EXPECT_EQ(statistics.orientation_conflicts, 0u);
-  EXPECT_EQ(statistics.unclosed_points > 0, !topology.watertight);
+}
+
+TEST(SharedData, RawBunnyScanGivesOneClosedSurfaceThroughEveryPoint)
+{
+  std::vector<float> xyz;
+  if (!loadShared("stanford-bunny-raw/bunny_raw_merged_100k.xyz", xyz))
+    GTEST_SKIP() << "no shared data";
+  expectOneClosedSurfaceThroughEveryPoint(xyz);
+}
+
+// The dragon's thin features left small closed pieces beside the surface that the
+// closing could not join to it (82 points on 16 pieces) until a piece's points grew
+// their regions over near Delaunay triangles.
+TEST(SharedData, DragonVerticesGiveOneClosedSurfaceThroughEveryPoint)
+{
+  std::vector<float> xyz;
+  if (!loadShared("stanford-dragon-100k/dragon_vertices.xyz", xyz))
+    GTEST_SKIP() << "no shared data";
+  expectOneClosedSurfaceThroughEveryPoint(xyz);
 }
 
 } // namespace
