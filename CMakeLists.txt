@@ -72,6 +72,7 @@ add_library(pcl_ufm_core OBJECT
   src/umbrella_matching.cpp
   src/orientation.cpp
   src/hole_closing.cpp
+  src/surface_closing.cpp
   src/surface_points.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp

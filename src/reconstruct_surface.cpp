@@ -3,16 +3,15 @@
 
 #include "delaunay_backend.h"
 #include "geometric_index.h"
-#include "hole_closing.h"
 #include "memory_guard.h"
 #include "orientation.h"
 #include "point_normals.h"
 #include "progress_reporter.h"
+#include "surface_closing.h"
 #include "surface_points.h"
 #include "triangle_table.h"
 #include "umbrella_matching.h"
 #include "usable_points.h"
-#include "volumetric_closing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -275,44 +274,13 @@ runPipeline(const PointView& points,
   if (parameters.close_holes) {
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
-    VolumetricReport volume = closeLargeRegionsByVolume(
-        table, usable.xyz, matching.indices(), in_mesh, outward);
-    ClosingReport closing = closeHoles(
-        table, matching.indices(), in_mesh, ClosingLimits(), progress.stage(Stage::closing));
-    if (progress.cancelled())
+    const SurfaceClosingReport report =
+        closeSurface(table, usable.xyz, matching.indices(), in_mesh, outward, progress);
+    if (report.cancelled)
       return cancelled();
-    // A region the exact closing could not solve at any growth has no manifold fill of
-    // its own triangles (on the dragon: unsatisfiable even as SAT, with the region grown
-    // six rings). The boundary of a set of tetrahedra always closes: such regions go
-    // through the volume once more, at any size, and the exact closing then makes that
-    // boundary manifold.
-    if (closing.unclosed_points > 0) {
-      const VolumetricReport retry = closeLargeRegionsByVolume(
-          table, usable.xyz, matching.indices(), in_mesh, outward, 1);
-      const ClosingReport second = closeHoles(
-          table, matching.indices(), in_mesh, ClosingLimits(), [&progress](double) {
-            return progress.report(Stage::closing, 1.0);
-          });
-      if (progress.cancelled())
-        return cancelled();
-      statistics.volumetric_retry_regions = retry.regions;
-      volume.points += retry.points;
-      volume.batches += retry.batches;
-      volume.added_triangles += retry.added_triangles;
-      volume.removed_triangles += retry.removed_triangles;
-      // The first pass's unclosed regions count once, as the second pass's regions.
-      closing.regions = closing.closed_regions + second.regions;
-      closing.closed_regions += second.closed_regions;
-      closing.unclosed_regions = second.unclosed_regions;
-      closing.largest_region = std::max(closing.largest_region, second.largest_region);
-      closing.added_triangles += second.added_triangles;
-      closing.removed_triangles += second.removed_triangles;
-      closing.closed_points += second.closed_points;
-    }
-    // Where a region of the volume's boundary found no manifold fix, the boundary may
-    // still cross itself at an edge: never output that.
-    const std::size_t crossing_removed =
-        removeNonManifoldEdges(table, matching.indices(), in_mesh);
+    const VolumetricReport& volume = report.volume;
+    const ClosingReport& closing = report.exact;
+    statistics.volumetric_retry_regions = report.volumetric_retry_regions;
     statistics.closing_bridging_triangles =
         countBridgingTriangles(table, usable.xyz, matching.indices(), in_mesh);
     statistics.closing_regions = closing.regions;
@@ -324,7 +292,7 @@ runPipeline(const PointView& points,
     statistics.volumetric_batches = volume.batches;
     statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles;
     statistics.closing_removed_triangles =
-        volume.removed_triangles + closing.removed_triangles + crossing_removed;
+        volume.removed_triangles + closing.removed_triangles + report.crossing_removed;
     statistics.closed_points = closing.closed_points;
   }
   statistics.seconds.closing = stage.lap();
