@@ -74,8 +74,16 @@ check "bad option value fails" test $? -ne 0
 "$UFM_RECONSTRUCT" cloud.xyz out.ply -memory_limit 1 > /dev/null 2> err.txt
 check "a cloud over -memory_limit exits 2" test $? -eq 2
 check "memory limit message gives the estimate" grep -q "need about .* MiB" err.txt
-"$UFM_RECONSTRUCT" cloud.xyz out.ply -progress 1 > /dev/null 2> err.txt
-check "-progress 1 on a run under a second prints no progress line" test ! -s err.txt
+"$UFM_RECONSTRUCT" cloud.xyz out.ply -progress 1 > progress_out.txt 2> err.txt
+check "-progress 1 runs" test $? -eq 0
+# The line shows once a run has taken a second, which depends on the machine (a
+# sanitizer build under load takes longer): so only its form is checked, never whether
+# it shows. stderr holds nothing but "\rSTAGE NN%  T s" updates, the final newline and
+# the library's own messages ("[pcl::...").
+check "-progress 1 writes only progress lines to stderr" \
+  test -z "$(tr '\r' '\n' < err.txt |
+             grep -Ev '^$|^([a-z ]+ +[0-9]+%  +[0-9.]+ s)?(\[pcl::.*)?$')"
+check "-progress 1 leaves the report alone" grep -q "^watertight: yes" progress_out.txt
 "$UFM_RECONSTRUCT" cloud.xyz out.ply -progress 2 > /dev/null 2> err.txt
 check "bad -progress value fails" test $? -eq 1
 
