@@ -813,7 +813,6 @@ class HoleCloser {
   , solver_(table, indices, in_mesh, limits)
   , bad_(table.vertex_count, 0)
   , mark_(table.vertex_count, 0)
-  , small_(table.vertex_count, 0)
   , indices_(indices)
   {}
 
@@ -826,19 +825,18 @@ class HoleCloser {
     // triangles are free to go in the region that takes them.
     std::size_t bad_before = 0;
     {
-      const SurfacePoints surface = surfacePoints(table_, in_mesh_);
+      SurfacePoints surface = surfacePoints(table_, in_mesh_);
       report_.small_component_points = surface.small_count;
       for (std::uint32_t v = 0; v < n; ++v) {
         bad_[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
-        small_[v] = surface.small[v];
         bad_before += bad_[v];
       }
+      small_ = std::move(surface.small);
     }
-    if (bad_before > 0)
-      closeClusters();
-    // Only the points of regions change, and solved regions are closed: what stays open
-    // is among the points still marked.
     if (bad_before > 0) {
+      closeClusters();
+      // Only the points of regions change, and solved regions are closed: what stays
+      // open is among the points still marked.
       const SurfacePoints surface = surfacePoints(table_, in_mesh_);
       for (std::uint32_t v = 0; v < n; ++v)
         report_.unclosed_points += bad_[v] && !surface.closed[v] ? 1 : 0;
@@ -879,26 +877,37 @@ class HoleCloser {
       mark_[v] = 1;
     const std::size_t count = region.size();
     if (mesh_only) {
-      lonely_.clear();
-      for (std::size_t i = 0; i < count; ++i)
-        if (!hasMeshTriangle(region[i]) && !hasTriangleInRegion(region[i]))
-          lonely_.push_back(region[i]);
-      const std::size_t lonely_count = lonely_.size();
-      appendTriangleNeighbours(table_, nullptr, lonely_count, lonely_, mark_);
-      region.insert(region.end(), lonely_.begin() + lonely_count, lonely_.end());
-      lonely_.clear();
-      for (std::size_t i = 0; i < count; ++i)
-        if (small_[region[i]])
-          lonely_.push_back(region[i]);
-      const std::size_t small_count = lonely_.size();
-      appendTriangleNeighbours(
-          table_, nullptr, small_count, lonely_, mark_, kNearSizeFactor * typicalSize());
-      region.insert(region.end(), lonely_.begin() + small_count, lonely_.end());
+      appendDelaunayNeighbours(region, count, [this](std::uint32_t v) {
+        return !hasMeshTriangle(v) && !hasTriangleInRegion(v);
+      });
+      appendDelaunayNeighbours(
+          region,
+          count,
+          [this](std::uint32_t v) { return small_[v] != 0; },
+          kNearSizeFactor * typicalSize());
     }
     appendTriangleNeighbours(table_, mesh_only ? &in_mesh_ : nullptr, count, region, mark_);
     for (const std::uint32_t v : region)
       mark_[v] = 0;
     std::sort(region.begin(), region.end());
+  }
+
+  /** Appends to \a region the corners of the Delaunay triangles of at most \a max_size
+   * at those of its first \a count points that \a take (tested before any is added). */
+  template <class Take>
+  void
+  appendDelaunayNeighbours(std::vector<std::uint32_t>& region,
+                           std::size_t count,
+                           Take take,
+                           float max_size = std::numeric_limits<float>::infinity())
+  {
+    sources_.clear();
+    for (std::size_t i = 0; i < count; ++i)
+      if (take(region[i]))
+        sources_.push_back(region[i]);
+    const std::size_t sources = sources_.size();
+    appendTriangleNeighbours(table_, nullptr, sources, sources_, mark_, max_size);
+    region.insert(region.end(), sources_.begin() + sources, sources_.end());
   }
 
   /** Whether \a test(t, beyond) holds for a Delaunay triangle t at a point of \a region,
@@ -1079,7 +1088,7 @@ class HoleCloser {
   std::vector<std::uint8_t> bad_;  ///< not (yet) a closed disc
   std::vector<std::uint8_t> mark_; ///< scratch of growRegion
   std::vector<std::uint8_t> small_; ///< on a small closed piece when the closing began
-  std::vector<std::uint32_t> lonely_; ///< scratch of growRegion
+  std::vector<std::uint32_t> sources_; ///< scratch of appendDelaunayNeighbours
   const MatchingIndices& indices_;
   float typical_size_ = -1.0f; ///< median size of the matched triangles; -1: not yet
 };
