@@ -37,22 +37,14 @@ expectOneClosedSurface(const std::vector<float>& xyz,
                        const pcl_ufm::ReconstructionStatistics& statistics,
                        int genus)
 {
-  EXPECT_EQ(statistics.unclosed_points, 0u);
-  EXPECT_EQ(statistics.small_component_points, 0u);
+  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
   const std::size_t points = xyz.size() / 3;
   const auto topology = pcl_ufm::computeMeshTopology(triangles, points);
-  EXPECT_EQ(topology.unused_vertices, 0u);
-  EXPECT_EQ(topology.non_manifold_edges, 0u);
-  EXPECT_EQ(topology.non_manifold_vertices, 0u);
   EXPECT_EQ(topology.boundary_edges, 0u);
-  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
-  EXPECT_EQ(topology.connected_components, 1u);
-  EXPECT_TRUE(topology.watertight);
   EXPECT_EQ(topology.genus, genus);
   // A closed triangulated surface of genus g on n vertices has 2n + 4(g - 1) faces.
   EXPECT_EQ(static_cast<long>(triangles.size()),
             2 * static_cast<long>(points) + 4 * (genus - 1));
-  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
   EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
 }
 

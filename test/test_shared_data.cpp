@@ -49,24 +49,15 @@ TEST(SharedData, RockerArmVerticesGiveAClosedGenusOneMesh)
   EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
 }
 
-/** One closed, consistently oriented surface of Delaunay triangles through every point
- * of \a xyz (the shared clouds have no exact duplicates). */
+/** Reconstructs \a xyz with the defaults: one closed surface through every point (the
+ * shared clouds have no exact duplicates), without orientation conflicts. */
 void
 expectOneClosedSurfaceThroughEveryPoint(const std::vector<float>& xyz)
 {
   pcl_ufm::ReconstructionStatistics statistics;
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed());
-  const auto topology = pcl_ufm::computeMeshTopology(triangles, xyz.size() / 3);
-  EXPECT_EQ(topology.non_manifold_edges, 0u);
-  EXPECT_EQ(topology.non_manifold_vertices, 0u);
-  EXPECT_TRUE(topology.watertight);
-  EXPECT_EQ(topology.connected_components, 1u);
-  EXPECT_EQ(topology.unused_vertices, 0u);
-  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
-  EXPECT_EQ(t::countNonDelaunayTriangles(xyz, triangles), 0u);
-  EXPECT_EQ(statistics.unclosed_points, 0u);
-  EXPECT_EQ(statistics.small_component_points, 0u);
+  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
   EXPECT_EQ(statistics.orientation_conflicts, 0u);
 }
 

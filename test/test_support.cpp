@@ -3,6 +3,8 @@
 
 #include "delaunay_backend.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 
 namespace pcl_ufm {
@@ -99,6 +101,23 @@ signedVolume(const std::vector<float>& xyz, const std::vector<Triangle>& triangl
               6.0;
   }
   return volume;
+}
+
+void
+expectOneClosedSurfaceThroughEveryPoint(const std::vector<float>& xyz,
+                                        const std::vector<Triangle>& triangles,
+                                        const ReconstructionStatistics& statistics)
+{
+  EXPECT_EQ(statistics.unclosed_points, 0u);
+  EXPECT_EQ(statistics.small_component_points, 0u);
+  const auto topology = computeMeshTopology(triangles, xyz.size() / 3);
+  EXPECT_EQ(topology.unused_vertices, 0u);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(topology.non_manifold_vertices, 0u);
+  EXPECT_EQ(topology.inconsistently_oriented_edges, 0u);
+  EXPECT_EQ(topology.connected_components, 1u);
+  EXPECT_TRUE(topology.watertight);
+  EXPECT_EQ(countNonDelaunayTriangles(xyz, triangles), 0u);
 }
 
 std::vector<Triangle>

@@ -44,6 +44,14 @@ countNonDelaunayTriangles(const std::vector<float>& xyz,
 double
 signedVolume(const std::vector<float>& xyz, const std::vector<Triangle>& triangles);
 
+/** Expects one closed surface of Delaunay triangles through every point of \a xyz:
+ * watertight, one component, no non-manifold edge or vertex, consistently oriented, no
+ * unused point, and statistics with no unclosed or small-piece point. */
+void
+expectOneClosedSurfaceThroughEveryPoint(const std::vector<float>& xyz,
+                                        const std::vector<Triangle>& triangles,
+                                        const ReconstructionStatistics& statistics);
+
 /** Triangles with sorted corners, in sorted order: a mesh up to triangle order and
  * orientation. */
 std::vector<Triangle>
