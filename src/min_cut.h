@@ -17,6 +17,12 @@ class MinCut {
   /** Capacities from the source to \a node and from \a node to the sink (added up). */
   void
   addTerminal(std::uint32_t node, double source, double sink);
+  /** Room for \a count edges, so that adding them does not reallocate. */
+  void
+  reserveEdges(std::size_t count)
+  {
+    edges_.reserve(count);
+  }
   /** An edge with capacity \a forward from a to b and \a backward from b to a. */
   void
   addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward);

@@ -10,22 +10,55 @@ namespace pcl_ufm {
 
 namespace {
 
-/** One side of a triangle, keyed by its sorted endpoints. */
-struct Side {
-  std::uint32_t low;
-  std::uint32_t high;
-  std::uint32_t triangle;
+constexpr std::uint32_t kNone = 0xffffffffu;
 
-  bool
-  operator<(const Side& other) const
+/** The neighbour across each side k of each triangle t (entry 3t + k: the other
+ * triangle on the edge of corners k and k + 1), where that edge has exactly two
+ * triangles; kNone elsewhere. The sides are bucketed by their lower endpoint (a counting
+ * sort, linear in the triangles) and each bucket, a handful of sides, sorted by the
+ * other endpoint. */
+std::vector<std::uint32_t>
+sideNeighbours(const std::vector<std::array<std::uint32_t, 3>>& triangles)
+{
+  const std::size_t count = triangles.size();
+  std::uint32_t vertices = 0;
+  for (const auto& t : triangles)
+    for (const std::uint32_t v : t)
+      vertices = std::max(vertices, v + 1);
+  std::vector<std::uint32_t> offsets(std::size_t(vertices) + 1, 0);
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      ++offsets[std::min(t[k], t[(k + 1) % 3]) + 1];
+  for (std::uint32_t v = 0; v < vertices; ++v)
+    offsets[v + 1] += offsets[v];
+  // Per side: its higher endpoint and 3t + k, in buckets of the lower endpoint.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> sides(3 * count);
   {
-    if (low != other.low)
-      return low < other.low;
-    if (high != other.high)
-      return high < other.high;
-    return triangle < other.triangle;
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < count; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        sides[fill[std::min(a, b)]++] = {std::max(a, b),
+                                         static_cast<std::uint32_t>(3 * t + k)};
+      }
   }
-};
+  std::vector<std::uint32_t> neighbour(3 * count, kNone);
+  for (std::uint32_t v = 0; v < vertices; ++v) {
+    const auto begin = sides.begin() + offsets[v], end = sides.begin() + offsets[v + 1];
+    std::sort(begin, end);
+    for (auto i = begin; i != end;) {
+      auto j = i;
+      while (j != end && j->first == i->first)
+        ++j;
+      if (j - i == 2) {
+        neighbour[i->second] = (i + 1)->second / 3;
+        neighbour[(i + 1)->second] = i->second / 3;
+      }
+      i = j;
+    }
+  }
+  return neighbour;
+}
 
 /** +1 when triangle t walks from a to b, -1 when from b to a. */
 int
@@ -54,40 +87,8 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   OrientationReport report;
   const bool hinted = !hints.empty();
   const std::size_t count = triangles.size();
-  std::vector<Side> sides;
-  sides.reserve(3 * count);
-  for (std::size_t t = 0; t < count; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = triangles[t][k];
-      const std::uint32_t b = triangles[t][(k + 1) % 3];
-      sides.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t)});
-    }
-  std::sort(sides.begin(), sides.end());
-
   // Neighbour across each side, when the edge has exactly two triangles.
-  constexpr std::uint32_t kNone = 0xffffffffu;
-  std::vector<std::uint32_t> neighbour(3 * count, kNone);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> side_edges(3 * count);
-  for (std::size_t i = 0; i < sides.size();) {
-    std::size_t j = i;
-    while (j < sides.size() && sides[j].low == sides[i].low &&
-           sides[j].high == sides[i].high)
-      ++j;
-    if (j - i == 2) {
-      const std::uint32_t t0 = sides[i].triangle, t1 = sides[i + 1].triangle;
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = triangles[t0][k], b = triangles[t0][(k + 1) % 3];
-        if (std::min(a, b) == sides[i].low && std::max(a, b) == sides[i].high)
-          neighbour[3 * t0 + k] = t1;
-        const std::uint32_t c = triangles[t1][k], d = triangles[t1][(k + 1) % 3];
-        if (std::min(c, d) == sides[i].low && std::max(c, d) == sides[i].high)
-          neighbour[3 * t1 + k] = t0;
-      }
-    }
-    i = j;
-  }
-  sides.clear();
-  sides.shrink_to_fit();
+  std::vector<std::uint32_t> neighbour = sideNeighbours(triangles);
 
   // Reversing a triangle swaps corners 1 and 2, so its sides 0 (c0 c1) and 2 (c2 c0)
   // trade places.

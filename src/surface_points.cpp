@@ -16,18 +16,14 @@ constexpr std::uint32_t kNone = 0xffffffffu;
  * small component. */
 constexpr std::uint32_t kSmallComponentRatio = 100;
 
-/** The link of \a v in the mesh: the other two corners of each mesh triangle at v, and
- * (when \a triangles is given) those triangles, in the order of v's list. */
+/** The link of \a v in the mesh: the other two corners of each mesh triangle at v. */
 void
 collectLink(const TriangleTable& table,
             const std::vector<std::uint8_t>& in_mesh,
             std::uint32_t v,
-            std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
-            std::vector<std::uint32_t>* triangles)
+            std::vector<std::pair<std::uint32_t, std::uint32_t>>& link)
 {
   link.clear();
-  if (triangles != nullptr)
-    triangles->clear();
   for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
     const std::uint32_t t = table.vertex_triangles[s];
     if (!in_mesh[t])
@@ -35,8 +31,6 @@ collectLink(const TriangleTable& table,
     std::uint32_t a, b;
     table.otherCorners(t, v, a, b);
     link.emplace_back(a, b);
-    if (triangles != nullptr)
-      triangles->push_back(t);
   }
 }
 
@@ -113,7 +107,7 @@ isClosedDisc(const TriangleTable& table,
   // Called for every point: keep the scratch.
   thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
   thread_local std::vector<std::uint32_t> ends;
-  collectLink(table, in_mesh, v, link, nullptr);
+  collectLink(table, in_mesh, v, link);
   return isOneCycle(link, ends);
 }
 
@@ -121,19 +115,45 @@ SurfacePoints
 surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
 {
   const std::uint32_t n = table.vertex_count;
+  const std::size_t triangle_count = table.triangleCount();
   SurfacePoints result;
   result.closed.assign(n, 0);
   result.small.assign(n, 0);
+  // The mesh triangles at each point, ascending (as in the point's Delaunay list), from
+  // one pass over the triangles: reading in_mesh through every point's Delaunay list
+  // instead misses the cache at nearly every one of the dozens of triangles per point.
+  std::vector<std::uint32_t> offsets(std::size_t(n) + 1, 0);
+  for (std::size_t t = 0; t < triangle_count; ++t)
+    if (in_mesh[t])
+      for (int k = 0; k < 3; ++k)
+        ++offsets[table.corners[3 * t + k] + 1];
+  for (std::uint32_t v = 0; v < n; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> at(offsets[n]);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      if (in_mesh[t])
+        for (int k = 0; k < 3; ++k)
+          at[fill[table.corners[3 * t + k]]++] = static_cast<std::uint32_t>(t);
+  }
   // Components of mesh triangles joined across edges: at each point v, the triangles
   // on an edge (v, w) with w > v are joined, so that each edge is seen once.
-  DisjointSets components(table.triangleCount());
+  DisjointSets components(triangle_count);
   std::vector<std::uint32_t> first_triangle(n, kNone);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-  std::vector<std::uint32_t> triangles, ends;
+  std::vector<std::uint32_t> ends;
   for (std::uint32_t v = 0; v < n; ++v) {
-    collectLink(table, in_mesh, v, link, &triangles);
-    if (triangles.empty())
+    const std::uint32_t* triangles = &at[offsets[v]];
+    const std::uint32_t count = offsets[v + 1] - offsets[v];
+    if (count == 0)
       continue;
+    link.clear();
+    for (std::uint32_t i = 0; i < count; ++i) {
+      std::uint32_t a, b;
+      table.otherCorners(triangles[i], v, a, b);
+      link.emplace_back(a, b);
+    }
     first_triangle[v] = triangles[0];
     result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
     for (std::size_t i = 1; i < link.size(); ++i)
@@ -147,7 +167,7 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
           }
       }
   }
-  for (const std::uint32_t v : smallOnes(components, first_triangle, table.triangleCount())) {
+  for (const std::uint32_t v : smallOnes(components, first_triangle, triangle_count)) {
     result.small[v] = 1;
     ++result.small_count;
   }

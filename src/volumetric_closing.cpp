@@ -257,7 +257,20 @@ VolumeLabeller::collectBand()
       if (first_band != v)
         continue;
       std::uint32_t sides[2];
+      const bool face_in_region = large_[c[0]] || large_[c[1]] || large_[c[2]];
       for (int side = 0; side < 2; ++side) {
+        const std::uint32_t d = table_.opposite[2 * t + side];
+        if (d == kNoOppositeVertex) {
+          sides[side] = kNoCell;
+          continue;
+        }
+        // The nodes are the tetrahedra at region points: one without a region corner
+        // is beyond them, and its name (a search when d is not its highest corner) is
+        // not needed.
+        if (!face_in_region && !large_[d]) {
+          sides[side] = kBeyond;
+          continue;
+        }
         const std::uint32_t name = cellName(table_, t, side);
         sides[side] = name == kNoCell ? kNoCell : node_[name] == kNoCell ? kBeyond : node_[name];
       }
@@ -275,6 +288,7 @@ VolumeLabeller::buildAndSolve()
 {
   const std::size_t nodes = node_names_.size();
   MinCut graph(nodes);
+  graph.reserveEdges(band_triangles_.size());
   for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];
