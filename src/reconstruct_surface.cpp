@@ -275,7 +275,8 @@ runPipeline(const PointView& points,
     if (!progress.report(Stage::closing, 0.0))
       return cancelled();
     const SurfaceClosingReport report =
-        closeSurface(table, usable.xyz, matching.indices(), in_mesh, outward, progress);
+        closeSurface(
+            table, usable.xyz, matching.indices(), in_mesh, outward, progress, threads);
     if (report.cancelled)
       return cancelled();
     const VolumetricReport& volume = report.volume;

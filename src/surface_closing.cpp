@@ -11,12 +11,20 @@ closeSurface(const TriangleTable& table,
              const MatchingIndices& indices,
              std::vector<std::uint8_t>& in_mesh,
              std::vector<std::int8_t>& outward,
-             ProgressReporter& progress)
+             ProgressReporter& progress,
+             unsigned int threads)
 {
   SurfaceClosingReport report;
   VolumetricReport& volume = report.volume;
   ClosingReport& closing = report.exact;
-  volume = closeLargeRegionsByVolume(table, xyz, indices, in_mesh, outward);
+  volume = closeLargeRegionsByVolume(table,
+                                     xyz,
+                                     indices,
+                                     in_mesh,
+                                     outward,
+                                     kVolumetricRegionPoints,
+                                     kVolumetricBatchPoints,
+                                     threads);
   closing = closeHoles(table, indices, in_mesh, ClosingLimits(), progress.stage(Stage::closing));
   if (progress.cancelled()) {
     report.cancelled = true;
@@ -29,7 +37,8 @@ closeSurface(const TriangleTable& table,
   // boundary manifold.
   if (closing.unclosed_points > 0) {
     const VolumetricReport retry =
-        closeLargeRegionsByVolume(table, xyz, indices, in_mesh, outward, 1);
+        closeLargeRegionsByVolume(
+            table, xyz, indices, in_mesh, outward, 1, kVolumetricBatchPoints, threads);
     const ClosingReport second =
         closeHoles(table, indices, in_mesh, ClosingLimits(), [&progress](double) {
           return progress.report(Stage::closing, 1.0);

@@ -26,13 +26,15 @@ struct SurfaceClosingReport {
  * leave points open, their clusters (any size) go through the volume once more and the
  * exact closing runs again; last, no edge keeps more than two triangles.
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
- * On a cancel the mesh is left partly closed and the report says so. */
+ * On a cancel the mesh is left partly closed and the report says so. The result does
+ * not depend on \a threads. */
 SurfaceClosingReport
 closeSurface(const TriangleTable& table,
              const std::vector<double>& xyz,
              const MatchingIndices& indices,
              std::vector<std::uint8_t>& in_mesh,
              std::vector<std::int8_t>& outward,
-             ProgressReporter& progress);
+             ProgressReporter& progress,
+             unsigned int threads);
 
 } // namespace pcl_ufm

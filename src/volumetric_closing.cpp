@@ -25,6 +25,8 @@ constexpr std::uint32_t kBeyond = 0xfffffffeu;
 constexpr double kMatchedSideWeight = 1000.0;
 /** Largest cost of one face, so that flat faces (infinite size) stay finite. */
 constexpr double kLargestFaceCost = 1.0e4;
+/** Fewer items than this are collected on one thread (waking others costs more). */
+constexpr std::size_t kParallelItems = 4096;
 /** Components with fewer triangles than 1 / kReliableComponentRatio of the largest one
  * do not tell inside from outside (their outward side is a guess). */
 constexpr std::size_t kReliableComponentRatio = 100;
@@ -131,7 +133,8 @@ class VolumeLabeller {
                  std::vector<std::uint8_t>& in_mesh,
                  std::vector<std::int8_t>& outward,
                  std::vector<std::uint8_t>& open,
-                 double typical)
+                 double typical,
+                 unsigned int threads)
   : table_(table)
   , xyz_(xyz)
   , indices_(indices)
@@ -139,6 +142,7 @@ class VolumeLabeller {
   , outward_(outward)
   , open_(open)
   , typical_(typical)
+  , threads_(threads == 0 ? 1 : threads)
   , node_(2 * table.triangleCount(), kNoCell)
   , large_(table.vertex_count, 0)
   , band_(table.vertex_count, 0)
@@ -155,6 +159,13 @@ class VolumeLabeller {
   void
   collectBand();
   void
+  collectBandFaces(std::uint32_t v, std::vector<std::uint32_t>& out) const;
+  /** collect(i, out) for items 0..count-1, on the labeller's threads: the parts, joined
+   * in order, are what one thread would have appended. */
+  template <class Collect>
+  std::vector<std::vector<std::uint32_t>>
+  inOrder(std::size_t count, Collect collect) const;
+  void
   buildAndSolve();
   void
   replaceTriangles(VolumetricReport& report);
@@ -168,6 +179,7 @@ class VolumeLabeller {
   std::vector<std::int8_t>& outward_;
   std::vector<std::uint8_t>& open_;
   const double typical_;
+  const unsigned int threads_;
 
   std::vector<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNoCell
   std::vector<std::uint8_t> large_;  ///< per point: in this batch's region
@@ -227,13 +239,20 @@ VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
     region_.push_back(v);
   }
   appendTriangleNeighbours(table_, &in_mesh_, points.size(), region_, large_);
-  for (const std::uint32_t v : region_)
-    forEachCellAt(table_, v, [this](std::uint32_t name) {
+  // The tetrahedra at each point (the search for their names is most of the work) in
+  // parallel, numbered one after the other in the order of the points.
+  std::vector<std::vector<std::uint32_t>> names =
+      inOrder(region_.size(), [this](std::size_t i, std::vector<std::uint32_t>& out) {
+        forEachCellAt(table_, region_[i], [&out](std::uint32_t name) { out.push_back(name); });
+      });
+  for (std::vector<std::uint32_t>& part : names) {
+    for (const std::uint32_t name : part)
       if (node_[name] == kNoCell) {
         node_[name] = static_cast<std::uint32_t>(node_names_.size());
         node_names_.push_back(name);
       }
-    });
+    std::vector<std::uint32_t>().swap(part);
+  }
 }
 
 void
@@ -249,38 +268,79 @@ VolumeLabeller::collectBand()
   }
   appendTriangleNeighbours(table_, nullptr, band_points_.size(), band_points_, band_);
   std::sort(band_points_.begin(), band_points_.end());
-  for (const std::uint32_t v : band_points_)
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
-      const std::uint32_t t = table_.vertex_triangles[s];
-      const std::uint32_t* c = &table_.corners[3 * t];
-      const std::uint32_t first_band = band_[c[0]] ? c[0] : band_[c[1]] ? c[1] : c[2];
-      if (first_band != v)
-        continue;
-      std::uint32_t sides[2];
-      const bool face_in_region = large_[c[0]] || large_[c[1]] || large_[c[2]];
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t d = table_.opposite[2 * t + side];
-        if (d == kNoOppositeVertex) {
-          sides[side] = kNoCell;
-          continue;
-        }
-        // The nodes are the tetrahedra at region points: one without a region corner
-        // is beyond them, and its name (a search when d is not its highest corner) is
-        // not needed.
-        if (!face_in_region && !large_[d]) {
-          sides[side] = kBeyond;
-          continue;
-        }
-        const std::uint32_t name = cellName(table_, t, side);
-        sides[side] = name == kNoCell ? kNoCell : node_[name] == kNoCell ? kBeyond : node_[name];
-      }
-      if ((sides[0] == kBeyond || sides[0] == kNoCell) &&
-          (sides[1] == kBeyond || sides[1] == kNoCell))
-        continue;
-      band_triangles_.push_back(t);
-      side_nodes_.push_back(sides[0]);
-      side_nodes_.push_back(sides[1]);
+  // Per band point, each face whose first band corner it is, with the nodes on its two
+  // sides (three entries): in parallel, then joined in the order of the points.
+  std::vector<std::vector<std::uint32_t>> found =
+      inOrder(band_points_.size(), [this](std::size_t i, std::vector<std::uint32_t>& out) {
+        collectBandFaces(band_points_[i], out);
+      });
+  std::size_t faces = 0;
+  for (const std::vector<std::uint32_t>& part : found)
+    faces += part.size() / 3;
+  band_triangles_.reserve(faces);
+  side_nodes_.reserve(2 * faces);
+  for (std::vector<std::uint32_t>& part : found) {
+    for (std::size_t j = 0; j < part.size(); j += 3) {
+      band_triangles_.push_back(part[j]);
+      side_nodes_.push_back(part[j + 1]);
+      side_nodes_.push_back(part[j + 2]);
     }
+    std::vector<std::uint32_t>().swap(part); // its memory back before the next part
+  }
+}
+
+void
+VolumeLabeller::collectBandFaces(std::uint32_t v, std::vector<std::uint32_t>& out) const
+{
+  for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
+    const std::uint32_t t = table_.vertex_triangles[s];
+    const std::uint32_t* c = &table_.corners[3 * t];
+    const std::uint32_t first_band = band_[c[0]] ? c[0] : band_[c[1]] ? c[1] : c[2];
+    if (first_band != v)
+      continue;
+    std::uint32_t sides[2];
+    const bool face_in_region = large_[c[0]] || large_[c[1]] || large_[c[2]];
+    for (int side = 0; side < 2; ++side) {
+      const std::uint32_t d = table_.opposite[2 * t + side];
+      if (d == kNoOppositeVertex) {
+        sides[side] = kNoCell;
+        continue;
+      }
+      // The nodes are the tetrahedra at region points: one without a region corner is
+      // beyond them, and its name (a search when d is not its highest corner) is not
+      // needed.
+      if (!face_in_region && !large_[d]) {
+        sides[side] = kBeyond;
+        continue;
+      }
+      const std::uint32_t name = cellName(table_, t, side);
+      sides[side] = name == kNoCell ? kNoCell : node_[name] == kNoCell ? kBeyond : node_[name];
+    }
+    if ((sides[0] == kBeyond || sides[0] == kNoCell) &&
+        (sides[1] == kBeyond || sides[1] == kNoCell))
+      continue;
+    out.push_back(t);
+    out.push_back(sides[0]);
+    out.push_back(sides[1]);
+  }
+}
+
+template <class Collect>
+std::vector<std::vector<std::uint32_t>>
+VolumeLabeller::inOrder(std::size_t count, Collect collect) const
+{
+  // Contiguous blocks of items, one a thread, joined in block order: the same sequence
+  // as one thread's for any thread count.
+  const std::size_t blocks = count >= kParallelItems ? threads_ : 1;
+  std::vector<std::vector<std::uint32_t>> out(blocks);
+#pragma omp parallel for num_threads(static_cast<int>(blocks)) schedule(static, 1)
+  for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+    const std::size_t begin = count * std::size_t(b) / blocks;
+    const std::size_t end = count * (std::size_t(b) + 1) / blocks;
+    for (std::size_t i = begin; i < end; ++i)
+      collect(i, out[b]);
+  }
+  return out;
 }
 
 void
@@ -451,7 +511,8 @@ closeLargeRegionsByVolume(const TriangleTable& table,
                           std::vector<std::uint8_t>& in_mesh,
                           std::vector<std::int8_t>& outward,
                           std::size_t min_region_points,
-                          std::size_t batch_points)
+                          std::size_t batch_points,
+                          unsigned int threads)
 {
   batch_points = std::max<std::size_t>(batch_points, 1);
   outward.clear();
@@ -545,7 +606,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
     }
   }
 
-  VolumeLabeller labeller(table, xyz, indices, in_mesh, outward, open, typical);
+  VolumeLabeller labeller(table, xyz, indices, in_mesh, outward, open, typical, threads);
   for (const std::vector<std::uint32_t>& batch : batchesOf(xyz, clusters, batch_points)) {
     labeller.label(batch, report);
     ++report.batches;

@@ -43,7 +43,8 @@ constexpr std::size_t kVolumetricBatchPoints = 150000;
  * rest manifold afterwards. The clusters go in batches of about \a batch_points, one
  * after the other (large ones in pieces), each seeing the faces the batches before it
  * chose as surface with a known side: memory stays bounded whatever the region's size.
- * Needs the table's opposite vertices; does nothing without them. Deterministic.
+ * Needs the table's opposite vertices; does nothing without them. Deterministic: the
+ * result does not depend on \a threads.
  * \a outward gets, per triangle of the table, its outward side where known (+1: the
  * normal of its ascending corners, -1: the other, 0: unknown): from the labels at the
  * faces between them, from the matched surface's orientation elsewhere; it is left
@@ -55,7 +56,8 @@ closeLargeRegionsByVolume(const TriangleTable& table,
                           std::vector<std::uint8_t>& in_mesh,
                           std::vector<std::int8_t>& outward,
                           std::size_t min_region_points = kVolumetricRegionPoints,
-                          std::size_t batch_points = kVolumetricBatchPoints);
+                          std::size_t batch_points = kVolumetricBatchPoints,
+                          unsigned int threads = 1);
 
 /** Removes triangles from every edge in more than two mesh triangles until it has two:
  * the cut surface may cross itself at an edge where the closing found no fix. Those not

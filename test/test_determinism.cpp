@@ -34,12 +34,13 @@ TEST(Determinism, SameMeshForOneTwoAndFourThreadsAndTwice)
 TEST(Determinism, VolumetricClosingToo)
 {
   // Noise of a fifth of the spacing leaves a large open region: the volumetric step
-  // (minimum cut over tetrahedra) and the closing in pieces run. A heap used differently
-  // before each run must not show either (the triangulation's own face-side order
-  // depends on its memory layout).
-  const std::vector<float> xyz = t::sampleCoordinates(Shape::torus, 8000, 0.20, 5);
+  // (minimum cut over tetrahedra) and the closing in pieces run, and the region is large
+  // enough (over 4096 points) for the volume to collect its tetrahedra and faces on
+  // several threads. A heap used differently before each run must not show either (the
+  // triangulation's own face-side order depends on its memory layout).
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::torus, 20000, 0.20, 5);
   std::vector<std::vector<pcl_ufm::Triangle>> meshes;
-  const unsigned int threads[4] = {1, 2, 1, 2};
+  const unsigned int threads[4] = {1, 2, 3, 2};
   for (int run = 0; run < 4; ++run) {
     std::vector<std::vector<double>> clutter(run);
     for (auto& v : clutter)
@@ -50,6 +51,7 @@ TEST(Determinism, VolumetricClosingToo)
     meshes.push_back(t::reconstruct(xyz, parameters, statistics));
     ASSERT_FALSE(statistics.failed());
     EXPECT_GT(statistics.volumetric_regions, 0u);
+    EXPECT_GT(statistics.volumetric_points, 4096u);
   }
   for (int run = 1; run < 4; ++run)
     EXPECT_EQ(meshes[run], meshes[0]) << "run " << run;
