@@ -74,6 +74,7 @@ add_library(pcl_ufm_core OBJECT
   src/hole_closing.cpp
   src/surface_closing.cpp
   src/surface_points.cpp
+  src/piece_absorption.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
   src/delaunay_cells.cpp

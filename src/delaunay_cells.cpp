@@ -5,9 +5,6 @@
 
 namespace pcl_ufm {
 
-namespace {
-
-/** The triangle on edge \a e with corner \a d, or kNoCell: an edge has a handful. */
 std::uint32_t
 triangleOnEdge(const TriangleTable& table, std::uint32_t e, std::uint32_t d)
 {
@@ -19,8 +16,6 @@ triangleOnEdge(const TriangleTable& table, std::uint32_t e, std::uint32_t d)
   }
   return kNoCell;
 }
-
-} // namespace
 
 std::uint32_t
 cellName(const TriangleTable& table, std::uint32_t t, int s)

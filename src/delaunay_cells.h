@@ -16,6 +16,10 @@ namespace pcl_ufm {
 /** No such triangle or tetrahedron (for a tetrahedron: the infinite one). */
 constexpr std::uint32_t kNoCell = 0xffffffffu;
 
+/** The triangle on edge \a e with corner \a d, or kNoCell: an edge has a handful. */
+std::uint32_t
+triangleOnEdge(const TriangleTable& table, std::uint32_t e, std::uint32_t d);
+
 /** The name of the tetrahedron on side \a s of triangle \a t (the one of t and
  * opposite[2t + s]), or kNoCell for the infinite one. */
 std::uint32_t

@@ -291,9 +291,14 @@ runPipeline(const PointView& points,
     statistics.volumetric_regions = volume.regions;
     statistics.volumetric_points = volume.points;
     statistics.volumetric_batches = volume.batches;
-    statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles;
-    statistics.closing_removed_triangles =
-        volume.removed_triangles + closing.removed_triangles + report.crossing_removed;
+    statistics.absorbed_pieces = report.absorption.pieces;
+    statistics.absorbed_points = report.absorption.points;
+    statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles +
+                                         report.absorption.added_triangles;
+    statistics.closing_removed_triangles = volume.removed_triangles +
+                                           closing.removed_triangles +
+                                           report.crossing_removed +
+                                           report.absorption.removed_triangles;
     statistics.closed_points = closing.closed_points;
   }
   statistics.seconds.closing = stage.lap();

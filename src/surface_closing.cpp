@@ -64,6 +64,9 @@ closeSurface(const TriangleTable& table,
   // Where a region of the volume's boundary found no manifold fix, the boundary may
   // still cross itself at an edge: never output that.
   report.crossing_removed = removeNonManifoldEdges(table, indices, in_mesh);
+  // Bubbles of a tetrahedron or two the cut left beside the surface, and points on no
+  // triangle: each point onto the surface by a tetrahedron of its own.
+  report.absorption = absorbSmallPieces(table, xyz, in_mesh, outward);
   return report;
 }
 

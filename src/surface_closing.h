@@ -3,6 +3,7 @@
 
 #include "hole_closing.h"
 #include "matching_indices.h"
+#include "piece_absorption.h"
 #include "progress_reporter.h"
 #include "triangle_table.h"
 #include "volumetric_closing.h"
@@ -18,6 +19,7 @@ struct SurfaceClosingReport {
   std::size_t volumetric_retry_regions = 0; ///< clusters in the second volumetric pass
   ClosingReport exact;                 ///< both exact passes, merged
   std::size_t crossing_removed = 0;    ///< triangles off edges in more than two
+  AbsorptionReport absorption;         ///< small pieces and lone points put on the surface
   bool cancelled = false;              ///< the progress callback said stop
 };
 

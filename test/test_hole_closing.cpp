@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Closing on meshes with known holes, and tiny clouds that only closing can finish.
 #include "delaunay_backend.h"
+#include "gabriel_test.h"
 #include "hole_closing.h"
 #include "orientation.h"
+#include "piece_absorption.h"
 #include "surface_points.h"
 #include "test_support.h"
 #include "triangle_table.h"
@@ -11,10 +13,26 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 namespace {
 
 namespace t = pcl_ufm::test;
 using pcl_ufm::samples::Shape;
+
+/** The topology of the table's triangles with \a in_mesh set. */
+pcl_ufm::MeshTopology
+topologyOf(const pcl_ufm::TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  std::vector<pcl_ufm::Triangle> triangles;
+  for (std::size_t f = 0; f < in_mesh.size(); ++f)
+    if (in_mesh[f])
+      triangles.push_back(
+          {table.corners[3 * f], table.corners[3 * f + 1], table.corners[3 * f + 2]});
+  return pcl_ufm::computeMeshTopology(triangles, table.vertex_count);
+}
 
 /** A matched mesh of a clean ellipsoid sampling, with the tables it was built on. */
 struct MatchedMesh {
@@ -54,12 +72,7 @@ struct MatchedMesh {
   pcl_ufm::MeshTopology
   topology() const
   {
-    std::vector<pcl_ufm::Triangle> triangles;
-    for (std::size_t f = 0; f < in_mesh.size(); ++f)
-      if (in_mesh[f])
-        triangles.push_back(
-            {table.corners[3 * f], table.corners[3 * f + 1], table.corners[3 * f + 2]});
-    return pcl_ufm::computeMeshTopology(triangles, table.vertex_count);
+    return topologyOf(table, in_mesh);
   }
 };
 
@@ -244,6 +257,147 @@ TEST(VolumetricClosing, SmallHolesAreLeftToTheExactClosing)
   EXPECT_EQ(volume.regions, 0u);
   EXPECT_EQ(mesh.in_mesh, before);
   EXPECT_TRUE(outward.empty());
+}
+
+/** The triangle with corners a, b and c (any order), or -1. */
+long
+findTriangle(const pcl_ufm::TriangleTable& table,
+             std::uint32_t a,
+             std::uint32_t b,
+             std::uint32_t c)
+{
+  std::array<std::uint32_t, 3> want = {a, b, c};
+  std::sort(want.begin(), want.end());
+  for (std::uint32_t s = table.vertex_offsets[a]; s < table.vertex_offsets[a + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    if (std::equal(want.begin(), want.end(), &table.corners[3 * t]))
+      return t;
+  }
+  return -1;
+}
+
+TEST(PieceAbsorption, BubblePinchedOntoTheSurfaceIsTakenApart)
+{
+  MatchedMesh mesh(35);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  const auto before = mesh.in_mesh;
+  const pcl_ufm::TriangleTable& table = mesh.table;
+  // A Delaunay tetrahedron inside, with no mesh triangle on any of its edges: its four
+  // faces are a closed piece of its own, meeting the surface only at its corners.
+  std::array<long, 4> bubble = {-1, -1, -1, -1};
+  for (std::size_t t = 0; t < table.triangleCount() && bubble[0] < 0; ++t)
+    for (int side = 0; side < 2 && bubble[0] < 0; ++side) {
+      const std::uint32_t d = table.opposite[2 * t + side];
+      if (d == pcl_ufm::kNoOppositeVertex)
+        continue;
+      const std::uint32_t* c = &table.corners[3 * t];
+      const std::array<long, 4> faces = {long(t), findTriangle(table, c[0], c[1], d),
+                                         findTriangle(table, c[0], c[2], d),
+                                         findTriangle(table, c[1], c[2], d)};
+      bool apart = true;
+      for (const long f : faces)
+        for (int k = 0; k < 3 && apart; ++k) {
+          const std::uint32_t e = table.triangle_edges[3 * f + k];
+          for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
+            apart = apart && !mesh.in_mesh[table.edge_triangles[i]];
+        }
+      if (apart)
+        bubble = faces;
+    }
+  ASSERT_GE(bubble[0], 0);
+  for (const long f : bubble)
+    mesh.in_mesh[f] = 1;
+  ASSERT_EQ(mesh.topology().connected_components, 2u);
+  std::vector<std::int8_t> outward;
+  const auto report = pcl_ufm::absorbSmallPieces(table, mesh.xyz, mesh.in_mesh, outward);
+  EXPECT_EQ(report.pieces, 1u);
+  EXPECT_EQ(report.points, 0u);
+  EXPECT_EQ(report.removed_triangles, 4u);
+  EXPECT_EQ(report.added_triangles, 0u);
+  EXPECT_EQ(mesh.in_mesh, before);
+}
+
+/** The convex hull of points on the unit sphere (the Delaunay faces with the infinite
+ * vertex behind them) as a mesh: closed, with \a extra points (after the sphere's) on
+ * no triangle of it where they are inside. */
+struct HullMesh {
+  std::vector<double> xyz;
+  pcl_ufm::TriangleTable table;
+  std::vector<std::uint8_t> in_mesh;
+
+  HullMesh(int on_sphere, const std::vector<double>& extra)
+  {
+    for (int i = 0; i < on_sphere; ++i) {
+      const double z = 1.0 - (2.0 * i + 1.0) / on_sphere;
+      const double r = std::sqrt(1.0 - z * z), angle = 2.399963229728653 * i;
+      xyz.insert(xyz.end(), {r * std::cos(angle), r * std::sin(angle), z});
+    }
+    xyz.insert(xyz.end(), extra.begin(), extra.end());
+    pcl_ufm::DelaunayFaces faces;
+    std::string error;
+    EXPECT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+    pcl_ufm::buildTriangleTable(faces, xyz, table);
+    in_mesh.assign(table.triangleCount(), 0);
+    for (std::size_t t = 0; t < table.triangleCount(); ++t)
+      in_mesh[t] = table.opposite[2 * t + 1] == pcl_ufm::kNoOppositeVertex ? 1 : 0;
+  }
+
+  pcl_ufm::MeshTopology
+  topology() const
+  {
+    return topologyOf(table, in_mesh);
+  }
+};
+
+TEST(PieceAbsorption, PointsOnNoTriangleGoOntoTheSurface)
+{
+  // Points just inside the hull are on no triangle of it. Directions, put at 0.96 of the
+  // radius (the hull's faces are at over 0.99).
+  const int on_sphere = 400;
+  const std::vector<std::array<double, 3>> inside = {
+      {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, {0.0, -1.0, 0.1}, {-0.5, 0.5, -0.7}, {0.3, 0.3, -0.9}};
+  std::vector<double> extra;
+  for (const auto& q : inside) {
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    for (const double c : q)
+      extra.push_back(0.96 * c / norm);
+  }
+  HullMesh mesh(on_sphere, extra);
+  const pcl_ufm::TriangleTable& table = mesh.table;
+  ASSERT_TRUE(mesh.topology().watertight);
+  ASSERT_EQ(mesh.topology().used_vertices, std::size_t(on_sphere));
+
+  std::vector<std::int8_t> outward(table.triangleCount(), 1);
+  const auto report = pcl_ufm::absorbSmallPieces(table, mesh.xyz, mesh.in_mesh, outward);
+  EXPECT_EQ(report.pieces, 0u);
+  EXPECT_EQ(report.points, inside.size());
+  const pcl_ufm::MeshTopology after = mesh.topology();
+  EXPECT_TRUE(after.watertight);
+  EXPECT_EQ(after.genus, 0);
+  EXPECT_EQ(after.used_vertices, table.vertex_count);
+  EXPECT_EQ(after.connected_components, 1u);
+  for (std::uint32_t v = on_sphere; v < table.vertex_count; ++v) {
+    EXPECT_TRUE(pcl_ufm::isClosedDisc(table, mesh.in_mesh, v)) << v;
+    // Their sides are unknown: left to the orientation.
+    for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+      if (mesh.in_mesh[table.vertex_triangles[s]]) {
+        EXPECT_EQ(outward[table.vertex_triangles[s]], 0);
+      }
+    }
+  }
+}
+
+TEST(PieceAbsorption, FarPointStaysApart)
+{
+  // A point at the centre would need edges of over 50 spacings (more than
+  // kAbsorptionEdgeRatio typical edges): it stays on no triangle, and the surface is left
+  // as it was.
+  HullMesh mesh(40000, {0.0, 0.01, 0.02});
+  const auto before = mesh.in_mesh;
+  std::vector<std::int8_t> outward;
+  const auto report = pcl_ufm::absorbSmallPieces(mesh.table, mesh.xyz, mesh.in_mesh, outward);
+  EXPECT_EQ(report.points, 0u);
+  EXPECT_EQ(mesh.in_mesh, before);
 }
 
 } // namespace

@@ -98,6 +98,11 @@ struct ReconstructionStatistics {
    * (any size; their points and batches are counted above), the regions then closed
    * again. 0 when the first closing left nothing open. */
   std::size_t volumetric_retry_regions = 0;
+  /** Small closed pieces beside the surface (bubbles of a tetrahedron or two) taken
+   * apart, and points put on the surface by a tetrahedron of their own (theirs and
+   * points on no triangle): the triangles are counted below. */
+  std::size_t absorbed_pieces = 0;
+  std::size_t absorbed_points = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing
