@@ -44,8 +44,13 @@ class Absorber {
            const std::vector<double>& xyz,
            std::vector<std::uint8_t>& in_mesh,
            double typical)
-  : table_(table), xyz_(xyz), in_mesh_(in_mesh), typical_(typical), mesh_count_(table.vertex_count, 0),
-    queued_(table.vertex_count, 0), apart_(table.triangleCount(), 0)
+  : table_(table)
+  , xyz_(xyz)
+  , in_mesh_(in_mesh)
+  , typical_(typical)
+  , mesh_count_(table.vertex_count, 0)
+  , queued_(table.vertex_count, 0)
+  , apart_(table.triangleCount(), 0)
   {
     for (std::size_t t = 0; t < in_mesh.size(); ++t)
       if (in_mesh[t])
