@@ -252,26 +252,8 @@ absorbSmallPieces(const TriangleTable& table,
   for (std::size_t t = 0; t < in_mesh.size(); ++t)
     if (in_mesh[t])
       mesh.push_back(static_cast<std::uint32_t>(t));
-  std::vector<double> longest;
-  longest.reserve(mesh.size());
-  for (const std::uint32_t t : mesh) {
-    const std::uint32_t* c = &table.corners[3 * t];
-    double edge = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t u = c[k], v = c[(k + 1) % 3];
-      double squared = 0.0;
-      for (int axis = 0; axis < 3; ++axis) {
-        const double delta = xyz[3 * u + axis] - xyz[3 * v + axis];
-        squared += delta * delta;
-      }
-      edge = std::max(edge, squared);
-    }
-    longest.push_back(edge);
-  }
-  std::nth_element(longest.begin(), longest.begin() + longest.size() / 2, longest.end());
-  const double typical = longest.empty() ? 0.0 : std::sqrt(longest[longest.size() / 2]);
-  std::vector<double>().swap(longest);
-  if (mesh.empty() || !(typical > 0.0f))
+  const double typical = medianLongestEdge(table, xyz, in_mesh);
+  if (mesh.empty() || !(typical > 0.0))
     return report;
 
   // Pieces: mesh triangles joined across edges; a point counts in the piece of its

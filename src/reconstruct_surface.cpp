@@ -85,19 +85,6 @@ class ConcurrentNormals {
   std::exception_ptr error_;
 };
 
-double
-longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, std::size_t t)
-{
-  double longest = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double* p = &xyz[3 * std::size_t(table.corners[3 * t + k])];
-    const double* q = &xyz[3 * std::size_t(table.corners[3 * t + (k + 1) % 3])];
-    const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-    longest = std::max(longest, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  }
-  return longest;
-}
-
 /** Triangles the closing added (in the mesh, not fully matched) whose longest edge is
  * over kBridgingEdgeFactor times the median longest edge of the fully matched
  * triangles: a lid over the opening of a single-view scan, say. The mesh is then closed
@@ -282,6 +269,7 @@ runPipeline(const PointView& points,
     const VolumetricReport& volume = report.volume;
     const ClosingReport& closing = report.exact;
     statistics.volumetric_retry_regions = report.volumetric_retry_regions;
+    statistics.closing_extra_rounds = report.extra_rounds;
     statistics.closing_bridging_triangles =
         countBridgingTriangles(table, usable.xyz, matching.indices(), in_mesh);
     statistics.closing_regions = closing.regions;

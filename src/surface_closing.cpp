@@ -1,9 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "surface_closing.h"
 
+#include "surface_points.h"
+
 #include <algorithm>
 
 namespace pcl_ufm {
+
+namespace {
+
+/** Points that are not one closed fan or lie on a small piece. */
+std::size_t
+openOrSmallPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  std::size_t count = surface.small_count;
+  for (const std::uint8_t closed : surface.closed)
+    count += closed ? 0 : 1;
+  return count;
+}
+
+} // namespace
 
 SurfaceClosingReport
 closeSurface(const TriangleTable& table,
@@ -35,24 +52,20 @@ closeSurface(const TriangleTable& table,
   // six rings). The boundary of a set of tetrahedra always closes: such regions go
   // through the volume once more, at any size, and the exact closing then makes that
   // boundary manifold.
-  if (closing.unclosed_points > 0) {
-    const VolumetricReport retry =
+  const auto retry = [&]() {
+    const VolumetricReport again =
         closeLargeRegionsByVolume(
             table, xyz, indices, in_mesh, outward, 1, kVolumetricBatchPoints, threads);
     const ClosingReport second =
         closeHoles(table, indices, in_mesh, ClosingLimits(), [&progress](double) {
           return progress.report(Stage::closing, 1.0);
         });
-    if (progress.cancelled()) {
-      report.cancelled = true;
-      return report;
-    }
-    report.volumetric_retry_regions = retry.regions;
-    volume.points += retry.points;
-    volume.batches += retry.batches;
-    volume.added_triangles += retry.added_triangles;
-    volume.removed_triangles += retry.removed_triangles;
-    // The first pass's unclosed regions count once, as the second pass's regions.
+    report.volumetric_retry_regions += again.regions;
+    volume.points += again.points;
+    volume.batches += again.batches;
+    volume.added_triangles += again.added_triangles;
+    volume.removed_triangles += again.removed_triangles;
+    // The unclosed regions before count once, as this pass's regions.
     closing.regions = closing.closed_regions + second.regions;
     closing.closed_regions += second.closed_regions;
     closing.unclosed_regions = second.unclosed_regions;
@@ -60,13 +73,61 @@ closeSurface(const TriangleTable& table,
     closing.added_triangles += second.added_triangles;
     closing.removed_triangles += second.removed_triangles;
     closing.closed_points += second.closed_points;
-  }
+  };
   // Where a region of the volume's boundary found no manifold fix, the boundary may
-  // still cross itself at an edge: never output that.
-  report.crossing_removed = removeNonManifoldEdges(table, indices, in_mesh);
-  // Bubbles of a tetrahedron or two the cut left beside the surface, and points on no
-  // triangle: each point onto the surface by a tetrahedron of its own.
-  report.absorption = absorbSmallPieces(table, xyz, in_mesh, outward);
+  // still cross itself at an edge: never output that. Then bubbles of a tetrahedron or
+  // two beside the surface, and points on no triangle: each point onto the surface by
+  // a tetrahedron of its own.
+  const auto settle = [&]() {
+    report.crossing_removed += removeNonManifoldEdges(table, indices, in_mesh);
+    const AbsorptionReport absorbed = absorbSmallPieces(table, xyz, in_mesh, outward);
+    report.absorption.pieces += absorbed.pieces;
+    report.absorption.points += absorbed.points;
+    report.absorption.added_triangles += absorbed.added_triangles;
+    report.absorption.removed_triangles += absorbed.removed_triangles;
+  };
+  const bool troubled = closing.unclosed_points > 0 || closing.small_component_points_left > 0;
+  if (closing.unclosed_points > 0) {
+    retry();
+    if (progress.cancelled()) {
+      report.cancelled = true;
+      return report;
+    }
+  }
+  settle();
+  // With the bubbles gone the volume sees another surface: what is still open (on the
+  // shuffled dragon, clusters beside absorbed bubbles) goes through the volume and the
+  // exact closing again, while that helps, at most kClosingExtraRounds times.
+  // A round is undone if it closed nothing more, or if it reached far (a triangle with
+  // an edge over kAbsorptionEdgeRatio typical ones: far outliers, which the volume at any
+  // size would tie to the surface, stay apart).
+  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh) : 0;
+  const double far = left > 0 ? kAbsorptionEdgeRatio * medianLongestEdge(table, xyz, in_mesh)
+                              : 0.0;
+  while (left > 0 && report.extra_rounds < kClosingExtraRounds) {
+    const SurfaceClosingReport report_before = report;
+    const std::vector<std::uint8_t> mesh_before = in_mesh;
+    const std::vector<std::int8_t> outward_before = outward;
+    retry();
+    if (progress.cancelled()) {
+      report.cancelled = true;
+      return report;
+    }
+    settle();
+    const std::size_t now = openOrSmallPoints(table, in_mesh);
+    bool reached_far = false;
+    for (std::size_t t = 0; t < in_mesh.size() && !reached_far; ++t)
+      reached_far = in_mesh[t] && !mesh_before[t] &&
+                    !(longestEdgeSquared(table, xyz, t) <= far * far);
+    if (now >= left || reached_far) {
+      report = report_before;
+      in_mesh = mesh_before;
+      outward = outward_before;
+      break;
+    }
+    ++report.extra_rounds;
+    left = now;
+  }
   return report;
 }
 

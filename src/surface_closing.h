@@ -20,13 +20,21 @@ struct SurfaceClosingReport {
   ClosingReport exact;                 ///< both exact passes, merged
   std::size_t crossing_removed = 0;    ///< triangles off edges in more than two
   AbsorptionReport absorption;         ///< small pieces and lone points put on the surface
+  std::size_t extra_rounds = 0;        ///< retry rounds after the first absorption
   bool cancelled = false;              ///< the progress callback said stop
 };
+
+/** Retry rounds (volume, exact closing, absorption) after the first absorption, each
+ * only while the one before it closed more points. */
+constexpr std::size_t kClosingExtraRounds = 2;
 
 /** Closes what the matching left open (../ALGORITHM.md section 8b): large open regions
  * through the volume, then every region as an exact problem; where the exact problems
  * leave points open, their clusters (any size) go through the volume once more and the
- * exact closing runs again; last, no edge keeps more than two triangles.
+ * exact closing runs again; then no edge keeps more than two triangles, and small
+ * pieces and points on no triangle are absorbed (absorbSmallPieces); where points are
+ * still open or on small pieces, the retry and the absorption run again while they
+ * help (kClosingExtraRounds).
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
  * On a cancel the mesh is left partly closed and the report says so. The result does
  * not depend on \a threads. */

@@ -30,6 +30,38 @@ circumcircleDiameter(const double* p, const double* q, const double* r)
   return static_cast<float>(lengths / twice_area);
 }
 
+double
+longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, std::size_t t)
+{
+  const std::uint32_t* c = &table.corners[3 * t];
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t u = c[k], v = c[(k + 1) % 3];
+    double squared = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double delta = xyz[3 * u + axis] - xyz[3 * v + axis];
+      squared += delta * delta;
+    }
+    longest = std::max(longest, squared);
+  }
+  return longest;
+}
+
+double
+medianLongestEdge(const TriangleTable& table,
+                  const std::vector<double>& xyz,
+                  const std::vector<std::uint8_t>& in_mesh)
+{
+  std::vector<double> longest;
+  for (std::size_t t = 0; t < in_mesh.size(); ++t)
+    if (in_mesh[t])
+      longest.push_back(longestEdgeSquared(table, xyz, t));
+  if (longest.empty())
+    return 0.0;
+  std::nth_element(longest.begin(), longest.begin() + longest.size() / 2, longest.end());
+  return std::sqrt(longest[longest.size() / 2]);
+}
+
 void
 buildTriangleTable(DelaunayFaces& faces,
                    const std::vector<double>& xyz,

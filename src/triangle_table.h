@@ -98,6 +98,16 @@ medianTriangleSize(const TriangleTable& table, Keep keep)
   return sizes[sizes.size() / 2];
 }
 
+/** Squared length of the longest edge of triangle t. */
+double
+longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, std::size_t t);
+
+/** Median longest edge of the triangles with \a in_mesh set; 0 when there are none. */
+double
+medianLongestEdge(const TriangleTable& table,
+                  const std::vector<double>& xyz,
+                  const std::vector<std::uint8_t>& in_mesh);
+
 /** Diameter of the circle through three points (the smallest sphere through them);
  * +inf for collinear points. */
 float

@@ -98,6 +98,10 @@ struct ReconstructionStatistics {
    * (any size; their points and batches are counted above), the regions then closed
    * again. 0 when the first closing left nothing open. */
   std::size_t volumetric_retry_regions = 0;
+  /** Rounds of that retry (volume, regions, absorption below) run again after the
+   * absorption, while points were still open or on small pieces and the round before
+   * closed some: at most 2. */
+  std::size_t closing_extra_rounds = 0;
   /** Small closed pieces beside the surface (bubbles of a tetrahedron or two) taken
    * apart, and points put on the surface by a tetrahedron of their own (theirs and
    * points on no triangle): the triangles are counted below. */

@@ -56,6 +56,7 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("volumetric points: %zu\n", s.volumetric_points);
   std::printf("volumetric batches: %zu\n", s.volumetric_batches);
   std::printf("volumetric retry regions: %zu\n", s.volumetric_retry_regions);
+  std::printf("closing extra rounds: %zu\n", s.closing_extra_rounds);
   std::printf("closing regions: %zu\n", s.closing_regions);
   std::printf("closed regions: %zu\n", s.closed_regions);
   std::printf("unclosed regions: %zu\n", s.unclosed_regions);
