@@ -19,10 +19,6 @@ namespace {
 
 constexpr std::uint32_t kNone = kNoCell; ///< no triangle
 
-/** A piece with fewer points than 1 / kSmallPieceRatio of the largest one is small (the
- * statistics' small components). */
-constexpr std::uint32_t kSmallPieceRatio = 100;
-
 /** The edge of triangle t that does not end at its corner v. */
 std::uint32_t
 edgeAcross(const TriangleTable& table, std::uint32_t t, std::uint32_t v)
@@ -292,7 +288,7 @@ absorbSmallPieces(const TriangleTable& table,
   std::vector<std::uint32_t> piece_number(mesh.size(), kNone);
   for (std::uint32_t i = 0; i < mesh.size(); ++i) {
     const std::uint32_t root = piece_of[i];
-    if (std::size_t(points_in[root]) * kSmallPieceRatio >= largest)
+    if (std::size_t(points_in[root]) * kSmallComponentRatio >= largest)
       continue;
     if (piece_number[root] == kNone) {
       piece_number[root] = static_cast<std::uint32_t>(pieces.size());

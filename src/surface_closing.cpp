@@ -78,15 +78,19 @@ closeSurface(const TriangleTable& table,
   // still cross itself at an edge: never output that. Then bubbles of a tetrahedron or
   // two beside the surface, and points on no triangle: each point onto the surface by
   // a tetrahedron of its own.
+  const bool troubled = closing.unclosed_points > 0 || closing.small_component_points_left > 0;
   const auto settle = [&]() {
     report.crossing_removed += removeNonManifoldEdges(table, indices, in_mesh);
+    // Every point a closed fan and no small piece: nothing to absorb (a point on no
+    // triangle is not a closed fan).
+    if (!troubled)
+      return;
     const AbsorptionReport absorbed = absorbSmallPieces(table, xyz, in_mesh, outward);
     report.absorption.pieces += absorbed.pieces;
     report.absorption.points += absorbed.points;
     report.absorption.added_triangles += absorbed.added_triangles;
     report.absorption.removed_triangles += absorbed.removed_triangles;
   };
-  const bool troubled = closing.unclosed_points > 0 || closing.small_component_points_left > 0;
   if (closing.unclosed_points > 0) {
     retry();
     if (progress.cancelled()) {

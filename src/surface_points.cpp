@@ -12,10 +12,6 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-/** A component with fewer points than 1 / kSmallComponentRatio of the largest one is a
- * small component. */
-constexpr std::uint32_t kSmallComponentRatio = 100;
-
 /** The link of \a v in the mesh: the other two corners of each mesh triangle at v. */
 void
 collectLink(const TriangleTable& table,

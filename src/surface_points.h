@@ -9,6 +9,10 @@
 
 namespace pcl_ufm {
 
+/** A component with fewer points than 1 / kSmallComponentRatio of the largest one is a
+ * small component. */
+constexpr std::uint32_t kSmallComponentRatio = 100;
+
 /** Whether link edges (pairs of the other two corners of a point's triangles) form one
  * simple cycle. \a ends is scratch. */
 bool
