@@ -89,6 +89,11 @@ class Absorber {
    * trying again the lone neighbours of each absorbed point; returns how many. */
   std::size_t
   absorbAll(const std::vector<std::uint32_t>& lone);
+  /** Where p's mesh triangles are a cap of three, pab pbd pad over the Delaunay
+   * triangle abd, and a cap over another mesh face at p reaches less far: p moves
+   * there. Returns whether it moved. */
+  bool
+  recap(std::uint32_t p);
 
  private:
   void
@@ -233,7 +238,85 @@ Absorber::absorbAll(const std::vector<std::uint32_t>& lone)
   return absorbed;
 }
 
+bool
+Absorber::recap(std::uint32_t p)
+{
+  if (mesh_count_[p] != 3)
+    return false;
+  std::array<std::uint32_t, 3> fan;
+  std::size_t found = 0;
+  for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s)
+    if (in_mesh_[table_.vertex_triangles[s]])
+      fan[found++] = table_.vertex_triangles[s];
+  // A cap: the three link edges make the cycle a b d.
+  std::uint32_t ends[6];
+  for (int i = 0; i < 3; ++i)
+    table_.otherCorners(fan[i], p, ends[2 * i], ends[2 * i + 1]);
+  const std::uint32_t a = ends[0], b = ends[1];
+  const std::uint32_t d = ends[2] != a && ends[2] != b ? ends[2] : ends[3];
+  for (const std::uint32_t v : {a, b, d})
+    if (std::count(ends, ends + 6, v) != 2)
+      return false;
+  const std::uint32_t abd = triangleOnEdge(table_, edgeAcross(table_, fan[0], p), d);
+  if (abd == kNone || in_mesh_[abd] || apart_[abd])
+    return false;
+  const double reach = std::max({distance(p, a), distance(p, b), distance(p, d)});
+  const std::size_t mark = log_.size();
+  for (const std::uint32_t t : fan)
+    toggle(t);
+  toggle(abd);
+  if (absorbPoint(p)) {
+    // The same cap again cancels out in the log; a move counts only if it is shorter.
+    double now = 0.0;
+    for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s)
+      if (in_mesh_[table_.vertex_triangles[s]]) {
+        std::uint32_t u, w;
+        table_.otherCorners(table_.vertex_triangles[s], p, u, w);
+        now = std::max({now, distance(p, u), distance(p, w)});
+      }
+    if (now < reach)
+      return true;
+  }
+  while (log_.size() > mark) {
+    flip(log_.back());
+    log_.pop_back();
+  }
+  return false;
+}
+
 } // namespace
+
+std::size_t
+recapSpikes(const TriangleTable& table,
+            const std::vector<double>& xyz,
+            const MatchingIndices& indices,
+            std::vector<std::uint8_t>& in_mesh,
+            std::vector<std::int8_t>& outward)
+{
+  if (table.opposite.empty())
+    return 0;
+  const double typical = medianLongestEdge(table, xyz, in_mesh);
+  if (!(typical > 0.0))
+    return 0;
+  Absorber absorber(table, xyz, in_mesh, typical);
+  std::size_t moved = 0;
+  for (std::uint32_t p = 0; p < table.vertex_count; ++p) {
+    if (absorber.meshCount(p) != 3)
+      continue;
+    bool matched = true;
+    for (std::uint32_t s = table.vertex_offsets[p]; s < table.vertex_offsets[p + 1]; ++s)
+      if (in_mesh[table.vertex_triangles[s]])
+        matched = matched && indices.absolute(table.vertex_triangles[s]) == 3;
+    if (matched || !absorber.recap(p))
+      continue;
+    ++moved;
+    for (const std::uint32_t t : absorber.log())
+      if (in_mesh[t] && !outward.empty())
+        outward[t] = 0;
+    absorber.log().clear();
+  }
+  return moved;
+}
 
 AbsorptionReport
 absorbSmallPieces(const TriangleTable& table,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "matching_indices.h"
 #include "triangle_table.h"
 
 #include <cstdint>
@@ -40,5 +41,17 @@ absorbSmallPieces(const TriangleTable& table,
                   const std::vector<double>& xyz,
                   std::vector<std::uint8_t>& in_mesh,
                   std::vector<std::int8_t>& outward);
+
+/** Moves spikes: a point whose mesh triangles are a cap of three (pab, pbd, pad) over
+ * the Delaunay triangle abd, not all fully matched, goes back to abd and onto the face
+ * at p whose cap reaches least far (as absorbSmallPieces puts a point on the surface),
+ * where that is shorter than its cap. The surface keeps its topology; returns how many
+ * points moved. */
+std::size_t
+recapSpikes(const TriangleTable& table,
+            const std::vector<double>& xyz,
+            const MatchingIndices& indices,
+            std::vector<std::uint8_t>& in_mesh,
+            std::vector<std::int8_t>& outward);
 
 } // namespace pcl_ufm

@@ -281,6 +281,7 @@ runPipeline(const PointView& points,
     statistics.volumetric_batches = volume.batches;
     statistics.absorbed_pieces = report.absorption.pieces;
     statistics.absorbed_points = report.absorption.points;
+    statistics.recapped_points = report.recapped_points;
     statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles +
                                          report.absorption.added_triangles;
     statistics.closing_removed_triangles = volume.removed_triangles +

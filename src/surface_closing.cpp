@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "surface_closing.h"
 
+#include "piece_absorption.h"
 #include "surface_points.h"
 
 #include <algorithm>
@@ -132,6 +133,7 @@ closeSurface(const TriangleTable& table,
     ++report.extra_rounds;
     left = now;
   }
+  report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
   return report;
 }
 

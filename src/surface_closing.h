@@ -21,6 +21,7 @@ struct SurfaceClosingReport {
   std::size_t crossing_removed = 0;    ///< triangles off edges in more than two
   AbsorptionReport absorption;         ///< small pieces and lone points put on the surface
   std::size_t extra_rounds = 0;        ///< retry rounds after the first absorption
+  std::size_t recapped_points = 0;     ///< spikes moved by recapSpikes
   bool cancelled = false;              ///< the progress callback said stop
 };
 

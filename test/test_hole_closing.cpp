@@ -400,4 +400,111 @@ TEST(PieceAbsorption, FarPointStaysApart)
   EXPECT_EQ(mesh.in_mesh, before);
 }
 
+/** A cap at p: a Delaunay tetrahedron (p, a, b, d) with abd in the mesh, and how far
+ * its new edges reach. */
+struct Cap {
+  double reach;
+  std::array<std::uint32_t, 4> faces; ///< abd, then pab, pbd, pad
+};
+
+std::vector<Cap>
+capsAt(const HullMesh& mesh, std::uint32_t p)
+{
+  const pcl_ufm::TriangleTable& table = mesh.table;
+  const auto distance = [&mesh](std::uint32_t u, std::uint32_t v) {
+    double sum = 0.0;
+    for (int c = 0; c < 3; ++c)
+      sum += (mesh.xyz[3 * u + c] - mesh.xyz[3 * v + c]) *
+             (mesh.xyz[3 * u + c] - mesh.xyz[3 * v + c]);
+    return std::sqrt(sum);
+  };
+  std::vector<Cap> caps;
+  for (std::uint32_t s = table.vertex_offsets[p]; s < table.vertex_offsets[p + 1]; ++s) {
+    const std::uint32_t pab = table.vertex_triangles[s];
+    std::uint32_t a, b;
+    table.otherCorners(pab, p, a, b);
+    for (int side = 0; side < 2; ++side) {
+      const std::uint32_t d = table.opposite[2 * pab + side];
+      if (d == pcl_ufm::kNoOppositeVertex)
+        continue;
+      const long abd = findTriangle(table, a, b, d);
+      const long pbd = findTriangle(table, p, b, d), pad = findTriangle(table, p, a, d);
+      if (abd < 0 || pbd < 0 || pad < 0 || !mesh.in_mesh[abd])
+        continue;
+      const Cap cap{std::max({distance(p, a), distance(p, b), distance(p, d)}),
+                    {static_cast<std::uint32_t>(abd), pab, static_cast<std::uint32_t>(pbd),
+                     static_cast<std::uint32_t>(pad)}};
+      // Each tetrahedron is met from its three faces at p: keep it once.
+      if (std::none_of(caps.begin(), caps.end(), [&cap](const Cap& c) {
+            return c.faces[0] == cap.faces[0];
+          }))
+        caps.push_back(cap);
+    }
+  }
+  std::sort(caps.begin(), caps.end(), [](const Cap& x, const Cap& y) {
+    return x.reach < y.reach;
+  });
+  return caps;
+}
+
+TEST(PieceAbsorption, SpikeMovesToTheNearestFace)
+{
+  // A point just under a hull edge, off its midpoint: a cap over either face of that
+  // edge (or a face beyond) puts it on the surface. Put on the farthest, it is a spike;
+  // recapSpikes moves it onto the nearest and the surface stays a sphere.
+  const int on_sphere = 400;
+  HullMesh hull(on_sphere, {});
+  const pcl_ufm::TriangleTable& hull_table = hull.table;
+  std::uint32_t t0 = 0;
+  while (!hull.in_mesh[t0])
+    ++t0;
+  const std::uint32_t a = hull_table.corners[3 * t0], b = hull_table.corners[3 * t0 + 1];
+  std::array<double, 3> q;
+  for (int c = 0; c < 3; ++c)
+    q[c] = 0.6 * hull.xyz[3 * a + c] + 0.4 * hull.xyz[3 * b + c];
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  HullMesh mesh(on_sphere, {0.985 * q[0] / norm, 0.985 * q[1] / norm, 0.985 * q[2] / norm});
+  const pcl_ufm::TriangleTable& table = mesh.table;
+  const std::uint32_t p = on_sphere;
+  const std::vector<Cap> caps = capsAt(mesh, p);
+  ASSERT_GE(caps.size(), 2u);
+  ASSERT_LT(caps.front().reach, caps.back().reach);
+  const auto put = [&mesh](const Cap& cap) {
+    for (const std::uint32_t t : cap.faces)
+      mesh.in_mesh[t] ^= 1;
+  };
+  put(caps.front());
+  const std::vector<std::uint8_t> nearest = mesh.in_mesh;
+  put(caps.front());
+  put(caps.back());
+  ASSERT_TRUE(mesh.topology().watertight);
+
+  // Triangles of the closing (no umbrella wants them) move; matched ones stay.
+  pcl_ufm::MatchingIndices unmatched;
+  unmatched.computeAll(table, std::vector<std::uint8_t>(table.vertex_triangles.size(), 0));
+  std::vector<std::uint8_t> in_umbrella(table.vertex_triangles.size(), 0);
+  for (std::uint32_t s = 0; s < table.vertex_triangles.size(); ++s)
+    in_umbrella[s] = mesh.in_mesh[table.vertex_triangles[s]];
+  pcl_ufm::MatchingIndices matched;
+  matched.computeAll(table, in_umbrella);
+  std::vector<std::int8_t> outward(table.triangleCount(), 1);
+  const std::vector<std::uint8_t> spike = mesh.in_mesh;
+  EXPECT_EQ(pcl_ufm::recapSpikes(table, mesh.xyz, matched, mesh.in_mesh, outward), 0u);
+  EXPECT_EQ(mesh.in_mesh, spike);
+
+  EXPECT_EQ(pcl_ufm::recapSpikes(table, mesh.xyz, unmatched, mesh.in_mesh, outward), 1u);
+  EXPECT_EQ(mesh.in_mesh, nearest);
+  const pcl_ufm::MeshTopology after = mesh.topology();
+  EXPECT_TRUE(after.watertight);
+  EXPECT_EQ(after.genus, 0);
+  EXPECT_EQ(after.used_vertices, table.vertex_count);
+  for (const std::uint32_t t : caps.front().faces)
+    if (mesh.in_mesh[t]) {
+      EXPECT_EQ(outward[t], 0) << "the moved cap's sides are left to the orientation";
+    }
+  // Already on the nearest face: nothing moves.
+  EXPECT_EQ(pcl_ufm::recapSpikes(table, mesh.xyz, unmatched, mesh.in_mesh, outward), 0u);
+  EXPECT_EQ(mesh.in_mesh, nearest);
+}
+
 } // namespace

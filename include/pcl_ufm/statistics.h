@@ -107,6 +107,10 @@ struct ReconstructionStatistics {
    * points on no triangle): the triangles are counted below. */
   std::size_t absorbed_pieces = 0;
   std::size_t absorbed_points = 0;
+  /** Points the closing left as a spike, a cap of three triangles over a face beside it
+   * (reaching far across a thin gap, say), moved onto the face at them whose cap
+   * reaches least far: the surface keeps its topology. */
+  std::size_t recapped_points = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing
