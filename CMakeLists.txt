@@ -62,6 +62,7 @@ set(PCL_UFM_WARNINGS -Wall -Wextra)
 # --- the algorithm: plain arrays in, triangles out; CGAL stays in here -----------------
 add_library(pcl_ufm_core OBJECT
   src/usable_points.cpp
+  src/spatial_order.cpp
   src/delaunay_backend.cpp
   src/gabriel_test.cpp
   src/triangle_table.cpp

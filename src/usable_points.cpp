@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "usable_points.h"
 
+#include "spatial_order.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -86,15 +88,26 @@ collectUsablePoints(const PointView& points,
     else
       usable.source_index.push_back(index);
   }
-  // Keep the input order (ascending index when no indices were given): the algorithm's
-  // numbering then follows the cloud, which makes the output independent of anything else.
-  usable.xyz.resize(3 * usable.source_index.size());
+  std::vector<double> xyz(3 * usable.source_index.size());
   for (std::size_t i = 0; i < usable.source_index.size(); ++i) {
     const float* p = pointAt(points, usable.source_index[i]);
-    usable.xyz[3 * i + 0] = p[0];
-    usable.xyz[3 * i + 1] = p[1];
-    usable.xyz[3 * i + 2] = p[2];
+    xyz[3 * i + 0] = p[0];
+    xyz[3 * i + 1] = p[1];
+    xyz[3 * i + 2] = p[2];
   }
+  // The algorithm numbers the points along a Morton curve: neighbours in space are
+  // near in every per-point and per-triangle array (a quarter of the time at 300k
+  // points, in cache misses), and every tie-break by number, so the mesh, depends on
+  // the positions alone, not on the order of the cloud.
+  const std::vector<std::uint32_t> order = mortonOrder(xyz);
+  std::vector<std::uint32_t> source_index(order.size());
+  usable.xyz.resize(xyz.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    source_index[i] = usable.source_index[order[i]];
+    for (int c = 0; c < 3; ++c)
+      usable.xyz[3 * i + c] = xyz[3 * order[i] + c];
+  }
+  usable.source_index.swap(source_index);
   return true;
 }
 

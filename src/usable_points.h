@@ -9,9 +9,10 @@
 
 namespace pcl_ufm {
 
-/** The points the reconstruction works on: finite, exact duplicates merged. Point i of
- * the algorithm is xyz[3i..3i+2]; source_index[i] is its index in the input cloud (the
- * lowest one among its exact duplicates). */
+/** The points the reconstruction works on: finite, exact duplicates merged, numbered
+ * along a Morton curve (mortonOrder). Point i of the algorithm is xyz[3i..3i+2];
+ * source_index[i] is its index in the input cloud (the lowest one among its exact
+ * duplicates). */
 struct UsablePoints {
   std::vector<double> xyz;
   std::vector<std::uint32_t> source_index;

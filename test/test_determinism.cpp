@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The same mesh for the same input, whatever the thread count.
+// The same mesh for the same input, whatever the thread count or the order of the points.
 #include "test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
 
 namespace {
 
@@ -85,6 +89,57 @@ TEST(Determinism, PaperScheduleToo)
   parameters.number_of_threads = 2;
   const auto b = t::reconstruct(xyz, parameters, two);
   EXPECT_EQ(a, b);
+}
+
+/** The mesh of \a xyz, against the mesh of the same points in another order: the
+ * points are numbered along a space-filling curve by position alone, so every choice,
+ * and so the mesh (mapped back to the input's indices), is the same. */
+void
+expectSameMeshInAnyOrder(const std::vector<float>& xyz)
+{
+  const std::size_t n = xyz.size() / 3;
+  pcl_ufm::Parameters parameters;
+  parameters.number_of_threads = 2;
+  pcl_ufm::ReconstructionStatistics first;
+  const std::vector<pcl_ufm::Triangle> mesh = t::reconstruct(xyz, parameters, first);
+  ASSERT_FALSE(first.failed());
+  ASSERT_GT(mesh.size(), n);
+  for (const std::uint32_t seed : {1u, 2u}) {
+    std::vector<std::uint32_t> order(n); // the shuffled cloud's point i is xyz's order[i]
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+    std::vector<float> shuffled(xyz.size());
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        shuffled[3 * i + c] = xyz[3 * order[i] + c];
+    pcl_ufm::ReconstructionStatistics statistics;
+    std::vector<pcl_ufm::Triangle> other = t::reconstruct(shuffled, parameters, statistics);
+    ASSERT_FALSE(statistics.failed());
+    for (pcl_ufm::Triangle& triangle : other)
+      for (std::uint32_t& corner : triangle)
+        corner = order[corner];
+    // The same triangles, in the same order and orientation.
+    EXPECT_EQ(other, mesh) << "shuffle " << seed;
+    EXPECT_EQ(statistics.matched_per_iteration, first.matched_per_iteration);
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(statistics.point_status[i], first.point_status[order[i]]) << i;
+  }
+}
+
+TEST(Determinism, SameMeshWhateverTheOrderOfThePoints)
+{
+  // Noise of a fifth of the spacing: the iteration, the volume and the exact closing all
+  // make choices.
+  expectSameMeshInAnyOrder(t::sampleCoordinates(Shape::torus, 20000, 0.20, 5));
+}
+
+TEST(Determinism, SameMeshWhateverTheOrderOfThePointsWithAFarPoint)
+{
+  // A point 10^5 radii away: the curve's cells are then wider than the spacing, and the
+  // points in one cell follow by their coordinates.
+  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.10, 4);
+  xyz.insert(xyz.end(), {1.0e5f, 2.0e4f, -3.0e4f});
+  expectSameMeshInAnyOrder(xyz);
 }
 
 } // namespace

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "spatial_order.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr int kBitsPerAxis = 21; // 3 x 21 bits: one 63-bit key
+
+/** Spreads the low 21 bits of \a v to every third bit. */
+std::uint64_t
+spreadBits(std::uint64_t v)
+{
+  v &= 0x1fffffu;
+  v = (v | v << 32) & 0x1f00000000ffffu;
+  v = (v | v << 16) & 0x1f0000ff0000ffu;
+  v = (v | v << 8) & 0x100f00f00f00f00fu;
+  v = (v | v << 4) & 0x10c30c30c30c30c3u;
+  v = (v | v << 2) & 0x1249249249249249u;
+  return v;
+}
+
+struct KeyedPoint {
+  std::uint64_t key;
+  std::uint32_t point;
+};
+
+} // namespace
+
+std::vector<std::uint32_t>
+mortonOrder(const std::vector<double>& xyz)
+{
+  const std::size_t n = xyz.size() / 3;
+  std::vector<std::uint32_t> order(n);
+  if (n == 0)
+    return order;
+  double low[3], high[3];
+  for (int c = 0; c < 3; ++c)
+    low[c] = high[c] = xyz[c];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      low[c] = std::min(low[c], xyz[3 * i + c]);
+      high[c] = std::max(high[c], xyz[3 * i + c]);
+    }
+  const double extent = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
+  constexpr double kCells = static_cast<double>((1u << kBitsPerAxis) - 1);
+  // Huge coordinates may overflow the extent: then every point shares cell 0 and the
+  // order is by coordinates alone.
+  const double scale = extent > 0.0 && std::isfinite(extent) ? kCells / extent : 0.0;
+  std::vector<KeyedPoint> keyed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t key = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double cell = std::min(kCells, std::max(0.0, (xyz[3 * i + c] - low[c]) * scale));
+      key |= spreadBits(static_cast<std::uint64_t>(cell)) << c;
+    }
+    keyed[i] = {key, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end(), [&xyz](const KeyedPoint& a, const KeyedPoint& b) {
+    if (a.key != b.key)
+      return a.key < b.key;
+    for (int c = 0; c < 3; ++c)
+      if (xyz[3 * a.point + c] != xyz[3 * b.point + c])
+        return xyz[3 * a.point + c] < xyz[3 * b.point + c];
+    return a.point < b.point;
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = keyed[i].point;
+  return order;
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** The points of \a xyz (x y z per point, all distinct) along a Morton (Z-order) curve
+ * over their bounding cube: order[i] is the point that comes i-th. Points in the same
+ * cell of the 2^21 grid per axis follow by their coordinates, so the order depends on
+ * the positions alone, never on how the points were numbered. */
+std::vector<std::uint32_t>
+mortonOrder(const std::vector<double>& xyz);
+
+} // namespace pcl_ufm
