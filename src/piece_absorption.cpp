@@ -77,13 +77,14 @@ class Absorber {
   {
     return log_;
   }
-  /** Undoes the log. */
+  /** Undoes the log back to its first \a mark entries (all of it by default). */
   void
-  rollBack()
+  rollBack(std::size_t mark = 0)
   {
-    for (auto t = log_.rbegin(); t != log_.rend(); ++t)
-      flip(*t);
-    log_.clear();
+    while (log_.size() > mark) {
+      flip(log_.back());
+      log_.pop_back();
+    }
   }
   /** Absorbs the points of \a lone (on no mesh triangle) that it can, a point at a time,
    * trying again the lone neighbours of each absorbed point; returns how many. */
@@ -107,6 +108,19 @@ class Absorber {
   }
   bool
   absorbPoint(std::uint32_t p);
+  /** How far p's mesh triangles reach from it: their longest edge at p. */
+  double
+  reachOf(std::uint32_t p) const
+  {
+    double reach = 0.0;
+    for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s)
+      if (in_mesh_[table_.vertex_triangles[s]]) {
+        std::uint32_t u, w;
+        table_.otherCorners(table_.vertex_triangles[s], p, u, w);
+        reach = std::max({reach, distance(p, u), distance(p, w)});
+      }
+    return reach;
+  }
 
   double
   distance(std::uint32_t u, std::uint32_t v) const
@@ -197,10 +211,7 @@ Absorber::absorbPoint(std::uint32_t p)
       valid = valid && isClosedDisc(table_, in_mesh_, v);
     if (valid)
       return true;
-    while (log_.size() > mark) {
-      flip(log_.back());
-      log_.pop_back();
-    }
+    rollBack(mark);
   }
   return false;
 }
@@ -260,27 +271,15 @@ Absorber::recap(std::uint32_t p)
   const std::uint32_t abd = triangleOnEdge(table_, edgeAcross(table_, fan[0], p), d);
   if (abd == kNone || in_mesh_[abd] || apart_[abd])
     return false;
-  const double reach = std::max({distance(p, a), distance(p, b), distance(p, d)});
+  const double reach = reachOf(p);
   const std::size_t mark = log_.size();
   for (const std::uint32_t t : fan)
     toggle(t);
   toggle(abd);
-  if (absorbPoint(p)) {
-    // The same cap again cancels out in the log; a move counts only if it is shorter.
-    double now = 0.0;
-    for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s)
-      if (in_mesh_[table_.vertex_triangles[s]]) {
-        std::uint32_t u, w;
-        table_.otherCorners(table_.vertex_triangles[s], p, u, w);
-        now = std::max({now, distance(p, u), distance(p, w)});
-      }
-    if (now < reach)
-      return true;
-  }
-  while (log_.size() > mark) {
-    flip(log_.back());
-    log_.pop_back();
-  }
+  // The same cap chosen again is no move: only a shorter one is kept.
+  if (absorbPoint(p) && reachOf(p) < reach)
+    return true;
+  rollBack(mark);
   return false;
 }
 

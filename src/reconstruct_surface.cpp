@@ -99,14 +99,10 @@ countBridgingTriangles(const TriangleTable& table,
   const auto matched = [&indices](std::size_t t) {
     return indices.absolute(static_cast<std::uint32_t>(t)) == 3;
   };
-  std::vector<double> lengths;
-  for (std::size_t t = 0; t < in_mesh.size(); ++t)
-    if (matched(t))
-      lengths.push_back(longestEdgeSquared(table, xyz, t));
-  if (lengths.empty())
+  const double typical = medianLongestEdgeSquared(table, xyz, matched);
+  if (!(typical > 0.0))
     return 0;
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  const double limit = kBridgingEdgeFactor * kBridgingEdgeFactor * lengths[lengths.size() / 2];
+  const double limit = kBridgingEdgeFactor * kBridgingEdgeFactor * typical;
   std::size_t bridging = 0;
   for (std::size_t t = 0; t < in_mesh.size(); ++t)
     if (in_mesh[t] && !matched(t) && longestEdgeSquared(table, xyz, t) > limit)

@@ -133,7 +133,12 @@ closeSurface(const TriangleTable& table,
     ++report.extra_rounds;
     left = now;
   }
-  report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
+  // Spikes are caps the closing built: with no triangle added, every mesh triangle is
+  // matched and there is none to move.
+  const std::size_t added = volume.added_triangles + closing.added_triangles +
+                            report.absorption.added_triangles;
+  if (added > 0)
+    report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
   return report;
 }
 

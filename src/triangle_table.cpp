@@ -52,14 +52,8 @@ medianLongestEdge(const TriangleTable& table,
                   const std::vector<double>& xyz,
                   const std::vector<std::uint8_t>& in_mesh)
 {
-  std::vector<double> longest;
-  for (std::size_t t = 0; t < in_mesh.size(); ++t)
-    if (in_mesh[t])
-      longest.push_back(longestEdgeSquared(table, xyz, t));
-  if (longest.empty())
-    return 0.0;
-  std::nth_element(longest.begin(), longest.begin() + longest.size() / 2, longest.end());
-  return std::sqrt(longest[longest.size() / 2]);
+  return std::sqrt(
+      medianLongestEdgeSquared(table, xyz, [&in_mesh](std::size_t t) { return in_mesh[t] != 0; }));
 }
 
 void

@@ -102,6 +102,21 @@ medianTriangleSize(const TriangleTable& table, Keep keep)
 double
 longestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, std::size_t t);
 
+/** Median squared longest edge of the triangles t with keep(t); 0 when there are none. */
+template <class Keep>
+double
+medianLongestEdgeSquared(const TriangleTable& table, const std::vector<double>& xyz, Keep keep)
+{
+  std::vector<double> longest;
+  for (std::size_t t = 0; t < table.triangleCount(); ++t)
+    if (keep(t))
+      longest.push_back(longestEdgeSquared(table, xyz, t));
+  if (longest.empty())
+    return 0.0;
+  std::nth_element(longest.begin(), longest.begin() + longest.size() / 2, longest.end());
+  return longest[longest.size() / 2];
+}
+
 /** Median longest edge of the triangles with \a in_mesh set; 0 when there are none. */
 double
 medianLongestEdge(const TriangleTable& table,
