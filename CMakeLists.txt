@@ -76,6 +76,7 @@ add_library(pcl_ufm_core OBJECT
   src/surface_closing.cpp
   src/surface_points.cpp
   src/piece_absorption.cpp
+  src/pinch_repair.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
   src/delaunay_cells.cpp

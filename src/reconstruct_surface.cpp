@@ -277,13 +277,16 @@ runPipeline(const PointView& points,
     statistics.volumetric_batches = volume.batches;
     statistics.absorbed_pieces = report.absorption.pieces;
     statistics.absorbed_points = report.absorption.points;
+    statistics.unpinched_points = report.unpinched.points;
     statistics.recapped_points = report.recapped_points;
     statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles +
-                                         report.absorption.added_triangles;
+                                         report.absorption.added_triangles +
+                                         report.unpinched.added_triangles;
     statistics.closing_removed_triangles = volume.removed_triangles +
                                            closing.removed_triangles +
                                            report.crossing_removed +
-                                           report.absorption.removed_triangles;
+                                           report.absorption.removed_triangles +
+                                           report.unpinched.removed_triangles;
     statistics.closed_points = closing.closed_points;
   }
   statistics.seconds.closing = stage.lap();

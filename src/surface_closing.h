@@ -4,6 +4,7 @@
 #include "hole_closing.h"
 #include "matching_indices.h"
 #include "piece_absorption.h"
+#include "pinch_repair.h"
 #include "progress_reporter.h"
 #include "triangle_table.h"
 #include "volumetric_closing.h"
@@ -21,6 +22,7 @@ struct SurfaceClosingReport {
   std::size_t crossing_removed = 0;    ///< triangles off edges in more than two
   AbsorptionReport absorption;         ///< small pieces and lone points put on the surface
   std::size_t extra_rounds = 0;        ///< retry rounds after the first absorption
+  PinchRepairReport unpinched;         ///< pinched points made one fan
   std::size_t recapped_points = 0;     ///< spikes moved by recapSpikes
   bool cancelled = false;              ///< the progress callback said stop
 };

@@ -20,14 +20,10 @@ collectLink(const TriangleTable& table,
             std::vector<std::pair<std::uint32_t, std::uint32_t>>& link)
 {
   link.clear();
-  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
-    const std::uint32_t t = table.vertex_triangles[s];
-    if (!in_mesh[t])
-      continue;
-    std::uint32_t a, b;
-    table.otherCorners(t, v, a, b);
-    link.emplace_back(a, b);
-  }
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&link](std::uint32_t, std::uint32_t a, std::uint32_t b) {
+        link.emplace_back(a, b);
+      });
 }
 
 /** Points whose component (by the first mesh triangle at each point, kNone for none)

@@ -82,6 +82,25 @@ buildTriangleTable(DelaunayFaces& faces,
                    TriangleTable& table,
                    unsigned int threads = 1);
 
+/** Calls visit(t, a, b) for each triangle t at v with \a in_mesh set, a and b its other
+ * corners, in slot order. */
+template <class Visit>
+void
+forEachMeshTriangleAt(const TriangleTable& table,
+                      const std::vector<std::uint8_t>& in_mesh,
+                      std::uint32_t v,
+                      Visit visit)
+{
+  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    if (!in_mesh[t])
+      continue;
+    std::uint32_t a, b;
+    table.otherCorners(t, v, a, b);
+    visit(t, a, b);
+  }
+}
+
 /** Median size (TriangleTable::size) of the finite-sized triangles t with keep(t); 0
  * when there are none. */
 template <class Keep>

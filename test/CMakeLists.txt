@@ -16,6 +16,7 @@ set(PCL_UFM_TESTS
   test_gabriel_test
   test_mesh_topology
   test_hole_closing
+  test_pinch_repair
   test_patch_topology
   test_min_cut
   test_orientation

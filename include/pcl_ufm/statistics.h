@@ -107,6 +107,10 @@ struct ReconstructionStatistics {
    * points on no triangle): the triangles are counted below. */
   std::size_t absorbed_pieces = 0;
   std::size_t absorbed_points = 0;
+  /** Points where two sheets of the closed surface touched (two or more closed fans, no
+   * manifold fill found): all fans but one left them, each replaced by a cap of
+   * Delaunay triangles over its rim. */
+  std::size_t unpinched_points = 0;
   /** Points the closing left as a spike, a cap of three triangles over a face beside it
    * (reaching far across a thin gap, say), moved onto the face at them whose cap
    * reaches least far: the surface keeps its topology. */

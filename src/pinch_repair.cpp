@@ -1,0 +1,438 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pinch_repair.h"
+
+#include "delaunay_cells.h"
+#include "surface_points.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr double kInfeasible = std::numeric_limits<double>::infinity();
+
+/** The Delaunay triangle with corners a, b and d, or kNoCell. */
+std::uint32_t
+findTriangle(const TriangleTable& table,
+             std::uint32_t a,
+             std::uint32_t b,
+             std::uint32_t d)
+{
+  std::uint32_t c[3] = {a, b, d};
+  std::sort(c, c + 3);
+  for (std::uint32_t s = table.vertex_offsets[c[0]]; s < table.vertex_offsets[c[0] + 1];
+       ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    const std::uint32_t* k = &table.corners[3 * t];
+    if (k[1] == c[1] && k[2] == c[2])
+      return t;
+  }
+  return kNoCell;
+}
+
+/** Whether a mesh triangle has the edge a b. */
+bool
+isMeshEdge(const TriangleTable& table,
+           const std::vector<std::uint8_t>& in_mesh,
+           std::uint32_t a,
+           std::uint32_t b)
+{
+  for (std::uint32_t s = table.vertex_offsets[a]; s < table.vertex_offsets[a + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    const std::uint32_t* c = &table.corners[3 * t];
+    if (in_mesh[t] && (c[0] == b || c[1] == b || c[2] == b))
+      return true;
+  }
+  return false;
+}
+
+/** One closed fan of a point: its triangles and its link cycle in order. */
+struct Fan {
+  std::vector<std::uint32_t> triangles;
+  std::vector<std::uint32_t> cycle;
+};
+
+/** The fans of v when its mesh triangles are disjoint closed fans (every link
+ * point on two of them); empty otherwise. Fans in the order of their lowest
+ * link point. */
+std::vector<Fan>
+fansAt(const TriangleTable& table,
+       const std::vector<std::uint8_t>& in_mesh,
+       std::uint32_t v)
+{
+  // (link point, triangle) twice per triangle, sorted: each link point's two
+  // triangles.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends;
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&ends](std::uint32_t t, std::uint32_t a, std::uint32_t b) {
+        ends.emplace_back(a, t);
+        ends.emplace_back(b, t);
+      });
+  std::sort(ends.begin(), ends.end());
+  for (std::size_t i = 0; i < ends.size(); i += 2)
+    if (i + 1 >= ends.size() || ends[i + 1].first != ends[i].first ||
+        (i + 2 < ends.size() && ends[i + 2].first == ends[i].first))
+      return {};
+  const auto endIndex = [&ends](std::uint32_t w) {
+    return static_cast<std::size_t>(
+        std::lower_bound(ends.begin(), ends.end(), std::make_pair(w, std::uint32_t(0))) -
+        ends.begin());
+  };
+  std::vector<std::uint8_t> done(ends.size() / 2, 0);
+  std::vector<Fan> fans;
+  for (std::size_t start = 0; start < ends.size(); start += 2) {
+    if (done[start / 2])
+      continue;
+    Fan fan;
+    std::size_t at = start;
+    std::uint32_t via = ends[start].second; // the triangle we arrived through
+    do {
+      done[at / 2] = 1;
+      const std::uint32_t w = ends[at].first;
+      fan.cycle.push_back(w);
+      const std::uint32_t next_triangle =
+          ends[at].second == via ? ends[at + 1].second : ends[at].second;
+      fan.triangles.push_back(next_triangle);
+      std::uint32_t a, b;
+      table.otherCorners(next_triangle, v, a, b);
+      at = endIndex(a == w ? b : a);
+      via = next_triangle;
+    }
+    while (!done[at / 2]);
+    fans.push_back(std::move(fan));
+  }
+  return fans;
+}
+
+/** The least costly cap of \a cycle (triangles appended to \a cap), or
+ * kInfeasible. */
+double
+bestCap(const TriangleTable& table,
+        const std::vector<std::uint8_t>& in_mesh,
+        const std::vector<std::uint32_t>& cycle,
+        std::vector<std::uint32_t>& cap)
+{
+  const std::size_t m = cycle.size();
+  if (m < 3 || m > kLongestCappedFan)
+    return kInfeasible;
+  // Inner edges (i, j not next to each other on the cycle) may not be mesh
+  // edges.
+  std::vector<std::uint8_t> free_diagonal(m * m, 0);
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 2; j < m; ++j)
+      if (!(i == 0 && j == m - 1))
+        free_diagonal[i * m + j] = isMeshEdge(table, in_mesh, cycle[i], cycle[j]) ? 0 : 1;
+  const auto sideOk = [&](std::size_t i, std::size_t j) {
+    return j == i + 1 || free_diagonal[i * m + j];
+  };
+  // cost[i][j]: the cap of the polygon cycle[i..j] closed by the side (i, j).
+  std::vector<double> cost(m * m, kInfeasible);
+  std::vector<std::uint32_t> apex(m * m, 0), triangle(m * m, kNoCell);
+  for (std::size_t i = 0; i + 1 < m; ++i)
+    cost[i * m + i + 1] = 0.0;
+  for (std::size_t span = 2; span < m; ++span)
+    for (std::size_t i = 0; i + span < m; ++i) {
+      const std::size_t j = i + span;
+      if (!(i == 0 && j == m - 1) && !free_diagonal[i * m + j])
+        continue;
+      for (std::size_t k = i + 1; k < j; ++k) {
+        const double below = cost[i * m + k] + cost[k * m + j];
+        if (!(below < cost[i * m + j]) || !sideOk(i, k) || !sideOk(k, j))
+          continue;
+        const std::uint32_t t = findTriangle(table, cycle[i], cycle[k], cycle[j]);
+        if (t == kNoCell || in_mesh[t] || !std::isfinite(table.size[t]))
+          continue;
+        const double size = table.size[t];
+        if (below + size * size < cost[i * m + j]) {
+          cost[i * m + j] = below + size * size;
+          apex[i * m + j] = static_cast<std::uint32_t>(k);
+          triangle[i * m + j] = t;
+        }
+      }
+    }
+  const double total = cost[m - 1];
+  if (!(total < kInfeasible))
+    return kInfeasible;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, m - 1}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j == i + 1)
+      continue;
+    cap.push_back(triangle[i * m + j]);
+    stack.emplace_back(i, apex[i * m + j]);
+    stack.emplace_back(apex[i * m + j], j);
+  }
+  return total;
+}
+
+/** A set of faces to flip, and what the faces it brings in cost (squared
+ * sizes). */
+struct Move {
+  double cost;
+  std::vector<std::uint32_t> faces;
+
+  bool
+  operator<(const Move& other) const
+  {
+    return cost != other.cost ? cost < other.cost : faces < other.faces;
+  }
+};
+
+/** Each face of two of \a faces once stays out: what is left of their flips. */
+std::vector<std::uint32_t>
+oddFaces(std::vector<std::uint32_t> faces)
+{
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::uint32_t> odd;
+  for (std::size_t k = 0; k < faces.size();) {
+    std::size_t e = k;
+    while (e < faces.size() && faces[e] == faces[k])
+      ++e;
+    if ((e - k) % 2 == 1)
+      odd.push_back(faces[k]);
+    k = e;
+  }
+  return odd;
+}
+
+/** Searches the moves at pinched points, logging every flip so that a failed
+ * search leaves the mesh as it was. */
+class PinchRepairer {
+public:
+  PinchRepairer(const TriangleTable& table, std::vector<std::uint8_t>& in_mesh)
+  : table_(table), in_mesh_(in_mesh)
+  {}
+
+  /** Makes v one closed fan with moves at it (and, \a depth deep, at the one or two
+   * points a move leaves open, v among them when it had three fans), every corner
+   * touched a closed fan. On failure nothing changed. */
+  bool
+  repair(std::uint32_t v, int depth)
+  {
+    for (const Move& move : movesAt(v)) {
+      if (checks_ >= kPinchRepairChecks)
+        return false;
+      ++checks_;
+      const std::size_t mark = log_.size();
+      flip(move.faces);
+      const std::vector<std::uint32_t> open = openCorners(move.faces);
+      if (open.empty() && isClosedDisc(table_, in_mesh_, v))
+        return true;
+      if (depth > 0 && open.size() <= 2 && repairAll(open, depth - 1))
+        return true;
+      rollBack(mark);
+    }
+    return false;
+  }
+
+  /** repair(w, depth) for each of \a open still open, all or nothing. */
+  bool
+  repairAll(const std::vector<std::uint32_t>& open, int depth)
+  {
+    const std::size_t mark = log_.size();
+    for (const std::uint32_t w : open)
+      if (!isClosedDisc(table_, in_mesh_, w) && !repair(w, depth)) {
+        rollBack(mark);
+        return false;
+      }
+    return true;
+  }
+
+  std::vector<std::uint32_t>&
+  log()
+  {
+    return log_;
+  }
+  void
+  rollBack(std::size_t mark)
+  {
+    while (log_.size() > mark) {
+      in_mesh_[log_.back()] ^= 1;
+      log_.pop_back();
+    }
+  }
+
+private:
+  /** Flips at most this many moves in all: a bound on the search on any cloud.
+   */
+  static constexpr std::size_t kPinchRepairChecks = 1u << 20;
+
+  void
+  flip(const std::vector<std::uint32_t>& faces)
+  {
+    for (const std::uint32_t t : faces) {
+      in_mesh_[t] ^= 1;
+      log_.push_back(t);
+    }
+  }
+
+  std::vector<std::uint32_t>
+  openCorners(const std::vector<std::uint32_t>& faces) const
+  {
+    std::vector<std::uint32_t> corners;
+    for (const std::uint32_t t : faces)
+      corners.insert(corners.end(), &table_.corners[3 * t], &table_.corners[3 * t] + 3);
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    std::vector<std::uint32_t> open;
+    for (const std::uint32_t w : corners)
+      if (!isClosedDisc(table_, in_mesh_, w))
+        open.push_back(w);
+    return open;
+  }
+
+  double
+  addedCost(const std::vector<std::uint32_t>& faces) const
+  {
+    double cost = 0.0;
+    for (const std::uint32_t t : faces)
+      if (!in_mesh_[t])
+        cost += std::isfinite(table_.size[t]) ? double(table_.size[t]) * table_.size[t]
+                                              : kInfeasible;
+    return cost;
+  }
+
+  /** The moves at v, least costly first: each fan off v with its cap (where v
+   * has fans); each side of the surface near v given over to the other (the
+   * tetrahedra at v joined through faces not in the mesh); each tetrahedron at
+   * v, and each two of them that share a face, flipped (the sheets then meet
+   * along a face instead of at v). */
+  std::vector<Move>
+  movesAt(std::uint32_t v) const
+  {
+    std::vector<Move> moves;
+    std::vector<std::uint32_t> cap;
+    for (const Fan& fan : fansAt(table_, in_mesh_, v)) {
+      cap.clear();
+      const double cost = bestCap(table_, in_mesh_, fan.cycle, cap);
+      if (cost < kInfeasible) {
+        cap.insert(cap.end(), fan.triangles.begin(), fan.triangles.end());
+        std::sort(cap.begin(), cap.end());
+        moves.push_back({cost, cap});
+      }
+    }
+    if (table_.opposite.size() == 2 * table_.triangleCount()) {
+      std::vector<std::array<std::uint32_t, 4>> cells;
+      forEachCellAt(table_, v, [&](std::uint32_t name) {
+        std::array<std::uint32_t, 4> faces;
+        std::uint32_t corners[4];
+        cellFaces(table_, name, faces.data(), corners);
+        std::sort(faces.begin(), faces.end());
+        if (faces[3] != kNoCell)
+          cells.push_back(faces);
+      });
+      std::sort(cells.begin(), cells.end());
+      const std::vector<std::uint32_t> side = sidesAt(cells);
+      const auto add = [&](std::vector<std::uint32_t> faces) {
+        const double cost = addedCost(faces);
+        if (cost < kInfeasible && !faces.empty())
+          moves.push_back({cost, std::move(faces)});
+      };
+      for (std::size_t r = 0; r < cells.size(); ++r) {
+        std::vector<std::uint32_t> faces;
+        for (std::size_t i = 0; i < cells.size(); ++i)
+          if (side[i] == r)
+            faces.insert(faces.end(), cells[i].begin(), cells[i].end());
+        if (!faces.empty())
+          add(oddFaces(std::move(faces)));
+      }
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        add({cells[i].begin(), cells[i].end()});
+        for (std::size_t j = i + 1; j < cells.size(); ++j) {
+          std::vector<std::uint32_t> both(cells[i].begin(), cells[i].end());
+          both.insert(both.end(), cells[j].begin(), cells[j].end());
+          both = oddFaces(std::move(both));
+          if (both.size() == 6)
+            add(std::move(both));
+        }
+      }
+    }
+    std::sort(moves.begin(), moves.end());
+    moves.erase(
+        std::unique(moves.begin(),
+                    moves.end(),
+                    [](const Move& a, const Move& b) { return a.faces == b.faces; }),
+        moves.end());
+    return moves;
+  }
+
+  /** Per tetrahedron (by its sorted faces): the lowest of those it is joined to
+   * through faces not in the mesh. */
+  std::vector<std::uint32_t>
+  sidesAt(const std::vector<std::array<std::uint32_t, 4>>& cells) const
+  {
+    std::vector<std::uint32_t> side(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      side[i] = static_cast<std::uint32_t>(i);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> face_cells;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      for (const std::uint32_t t : cells[i])
+        if (!in_mesh_[t])
+          face_cells.emplace_back(t, static_cast<std::uint32_t>(i));
+    std::sort(face_cells.begin(), face_cells.end());
+    const auto root = [&side](std::uint32_t i) {
+      while (side[i] != i)
+        i = side[i] = side[side[i]];
+      return i;
+    };
+    for (std::size_t k = 0; k + 1 < face_cells.size(); ++k)
+      if (face_cells[k].first == face_cells[k + 1].first) {
+        const std::uint32_t a = root(face_cells[k].second);
+        const std::uint32_t b = root(face_cells[k + 1].second);
+        side[std::max(a, b)] = std::min(a, b);
+      }
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      side[i] = root(static_cast<std::uint32_t>(i));
+    return side;
+  }
+
+  const TriangleTable& table_;
+  std::vector<std::uint8_t>& in_mesh_;
+  std::vector<std::uint32_t> log_;
+  std::size_t checks_ = 0;
+};
+
+} // namespace
+
+PinchRepairReport
+unpinchPoints(const TriangleTable& table,
+              std::vector<std::uint8_t>& in_mesh,
+              std::vector<std::int8_t>& outward)
+{
+  PinchRepairReport report;
+  std::vector<std::uint32_t> pinched;
+  {
+    const SurfacePoints surface = surfacePoints(table, in_mesh);
+    for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+      if (!surface.closed[v] && fansAt(table, in_mesh, v).size() >= 2)
+        pinched.push_back(v);
+  }
+  PinchRepairer repairer(table, in_mesh);
+  for (const std::uint32_t v : pinched) {
+    // An earlier repair may have reached v.
+    if (isClosedDisc(table, in_mesh, v) || fansAt(table, in_mesh, v).size() < 2)
+      continue;
+    if (!repairer.repair(v, kPinchRepairDepth))
+      continue;
+    ++report.points;
+    for (const std::uint32_t t : oddFaces(repairer.log())) {
+      if (!in_mesh[t]) {
+        ++report.removed_triangles;
+        continue;
+      }
+      ++report.added_triangles;
+      if (!outward.empty())
+        outward[t] = 0;
+    }
+    repairer.log().clear();
+  }
+  return report;
+}
+
+} // namespace pcl_ufm
