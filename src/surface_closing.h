@@ -37,7 +37,8 @@ constexpr std::size_t kClosingExtraRounds = 2;
  * exact closing runs again; then no edge keeps more than two triangles, and small
  * pieces and points on no triangle are absorbed (absorbSmallPieces); where points are
  * still open or on small pieces, the retry and the absorption run again while they
- * help (kClosingExtraRounds).
+ * help (kClosingExtraRounds); where points are still open, pinched ones (two closed
+ * fans) are made one fan (unpinchPoints); last, spikes are moved (recapSpikes).
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
  * On a cancel the mesh is left partly closed and the report says so. The result does
  * not depend on \a threads. */
