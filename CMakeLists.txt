@@ -77,6 +77,8 @@ add_library(pcl_ufm_core OBJECT
   src/surface_points.cpp
   src/piece_absorption.cpp
   src/pinch_repair.cpp
+  src/polygon_cap.cpp
+  src/hole_capping.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
   src/delaunay_cells.cpp

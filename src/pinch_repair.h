@@ -8,9 +8,6 @@
 
 namespace pcl_ufm {
 
-/** Fans longer than this get no cap (the search is cubic in the fan's length). */
-constexpr std::size_t kLongestCappedFan = 48;
-
 /** A move that leaves one or two corners open is followed by moves at them, this many
  * deep. */
 constexpr int kPinchRepairDepth = 2;
@@ -29,7 +26,7 @@ struct PinchRepairReport {
  * first (the squared sizes of the faces brought in):
  *  - a fan leaves the point, its link cycle capped by Delaunay triangles not at it,
  *    none in the mesh, whose inner edges are no mesh edges (the least costly
- *    triangulation of the cycle, by dynamic programming; fans up to kLongestCappedFan);
+ *    triangulation of the cycle, polygon_cap.h);
  *  - a side of the surface near the point given over to the other: the tetrahedra at
  *    it joined through faces not in the mesh, flipped together;
  *  - one tetrahedron at the point, or two that share a face, flipped (the sheets then

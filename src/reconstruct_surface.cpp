@@ -278,10 +278,12 @@ runPipeline(const PointView& points,
     statistics.absorbed_pieces = report.absorption.pieces;
     statistics.absorbed_points = report.absorption.points;
     statistics.unpinched_points = report.unpinched.points;
+    statistics.capped_holes = report.capped.holes;
     statistics.recapped_points = report.recapped_points;
     statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles +
                                          report.absorption.added_triangles +
-                                         report.unpinched.added_triangles;
+                                         report.unpinched.added_triangles +
+                                         report.capped.added_triangles;
     statistics.closing_removed_triangles = volume.removed_triangles +
                                            closing.removed_triangles +
                                            report.crossing_removed +

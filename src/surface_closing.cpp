@@ -133,15 +133,20 @@ closeSurface(const TriangleTable& table,
     ++report.extra_rounds;
     left = now;
   }
-  // Two sheets touching at a point where no round found a manifold fill: all fans but
-  // one leave it.
-  if (left > 0)
+  // What is still open: holes whose loop a point on no triangle, or a cap of Delaunay
+  // triangles, closes (a point of the loop may then be two closed fans); then pinched
+  // points (two sheets touching where no round found a manifold fill), made one fan by
+  // moves of faces.
+  if (left > 0) {
+    report.capped = capSmallHoles(table, in_mesh, outward);
     report.unpinched = unpinchPoints(table, in_mesh, outward);
+  }
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.
   const std::size_t added = volume.added_triangles + closing.added_triangles +
                             report.absorption.added_triangles +
-                            report.unpinched.added_triangles;
+                            report.unpinched.added_triangles +
+                            report.capped.added_triangles;
   if (added > 0)
     report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
   return report;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "hole_capping.h"
 #include "hole_closing.h"
 #include "matching_indices.h"
 #include "piece_absorption.h"
@@ -23,6 +24,7 @@ struct SurfaceClosingReport {
   AbsorptionReport absorption;         ///< small pieces and lone points put on the surface
   std::size_t extra_rounds = 0;        ///< retry rounds after the first absorption
   PinchRepairReport unpinched;         ///< pinched points made one fan
+  HoleCappingReport capped;            ///< holes left, closed by a cone or a cap
   std::size_t recapped_points = 0;     ///< spikes moved by recapSpikes
   bool cancelled = false;              ///< the progress callback said stop
 };
@@ -38,7 +40,8 @@ constexpr std::size_t kClosingExtraRounds = 2;
  * pieces and points on no triangle are absorbed (absorbSmallPieces); where points are
  * still open or on small pieces, the retry and the absorption run again while they
  * help (kClosingExtraRounds); where points are still open, pinched ones (two closed
- * fans) are made one fan (unpinchPoints); last, spikes are moved (recapSpikes).
+ * fans) are made one fan (unpinchPoints) and holes capped (capSmallHoles); last,
+ * spikes are moved (recapSpikes).
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
  * On a cancel the mesh is left partly closed and the report says so. The result does
  * not depend on \a threads. */

@@ -166,4 +166,30 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
   return result;
 }
 
+std::vector<std::uint32_t>
+sortedLinkEnds(const TriangleTable& table,
+               const std::vector<std::uint8_t>& in_mesh,
+               std::uint32_t v)
+{
+  std::vector<std::uint32_t> ends;
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&ends](std::uint32_t, std::uint32_t a, std::uint32_t b) {
+        ends.push_back(a);
+        ends.push_back(b);
+      });
+  std::sort(ends.begin(), ends.end());
+  return ends;
+}
+
+std::vector<std::uint32_t>
+unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+{
+  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  std::vector<std::uint32_t> unclosed;
+  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+    if (!surface.closed[v])
+      unclosed.push_back(v);
+  return unclosed;
+}
+
 } // namespace pcl_ufm

@@ -25,6 +25,13 @@ isClosedDisc(const TriangleTable& table,
              const std::vector<std::uint8_t>& in_mesh,
              std::uint32_t v);
 
+/** The other two corners of each mesh triangle at v, sorted: a point of v's link once
+ * per mesh edge v-w triangle (twice where v is a closed fan). */
+std::vector<std::uint32_t>
+sortedLinkEnds(const TriangleTable& table,
+               const std::vector<std::uint8_t>& in_mesh,
+               std::uint32_t v);
+
 /** Per point of a mesh, in one pass over the points' triangles (the closing and the
  * output need both, for every point): isClosedDisc, and whether it lies on a small
  * component, one with fewer than 1% of the largest component's points (edge-connected
@@ -37,5 +44,9 @@ struct SurfacePoints {
 
 SurfacePoints
 surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+
+/** The points that are not one closed fan (surfacePoints' closed), ascending. */
+std::vector<std::uint32_t>
+unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
 
 } // namespace pcl_ufm

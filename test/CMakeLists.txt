@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # Tests of the algorithm's parts include the private headers of src/; the public API
 # tests only include/.
-add_library(pcl_ufm_test_support STATIC test_support.cpp)
+add_library(pcl_ufm_test_support STATIC test_support.cpp hull_mesh.cpp)
 target_include_directories(pcl_ufm_test_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(pcl_ufm_test_support PUBLIC pcl_ufm pcl_ufm_sample_support GTest::GTest)
@@ -17,6 +17,7 @@ set(PCL_UFM_TESTS
   test_mesh_topology
   test_hole_closing
   test_pinch_repair
+  test_hole_capping
   test_patch_topology
   test_min_cut
   test_orientation

@@ -3,6 +3,7 @@
 #include "delaunay_backend.h"
 #include "gabriel_test.h"
 #include "hole_closing.h"
+#include "hull_mesh.h"
 #include "orientation.h"
 #include "piece_absorption.h"
 #include "surface_points.h"
@@ -20,19 +21,9 @@
 namespace {
 
 namespace t = pcl_ufm::test;
+using pcl_ufm::test::HullMesh;
+using pcl_ufm::test::topologyOf;
 using pcl_ufm::samples::Shape;
-
-/** The topology of the table's triangles with \a in_mesh set. */
-pcl_ufm::MeshTopology
-topologyOf(const pcl_ufm::TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
-{
-  std::vector<pcl_ufm::Triangle> triangles;
-  for (std::size_t f = 0; f < in_mesh.size(); ++f)
-    if (in_mesh[f])
-      triangles.push_back(
-          {table.corners[3 * f], table.corners[3 * f + 1], table.corners[3 * f + 2]});
-  return pcl_ufm::computeMeshTopology(triangles, table.vertex_count);
-}
 
 /** A matched mesh of a clean ellipsoid sampling, with the tables it was built on. */
 struct MatchedMesh {
@@ -316,38 +307,6 @@ TEST(PieceAbsorption, BubblePinchedOntoTheSurfaceIsTakenApart)
   EXPECT_EQ(report.added_triangles, 0u);
   EXPECT_EQ(mesh.in_mesh, before);
 }
-
-/** The convex hull of points on the unit sphere (the Delaunay faces with the infinite
- * vertex behind them) as a mesh: closed, with \a extra points (after the sphere's) on
- * no triangle of it where they are inside. */
-struct HullMesh {
-  std::vector<double> xyz;
-  pcl_ufm::TriangleTable table;
-  std::vector<std::uint8_t> in_mesh;
-
-  HullMesh(int on_sphere, const std::vector<double>& extra)
-  {
-    for (int i = 0; i < on_sphere; ++i) {
-      const double z = 1.0 - (2.0 * i + 1.0) / on_sphere;
-      const double r = std::sqrt(1.0 - z * z), angle = 2.399963229728653 * i;
-      xyz.insert(xyz.end(), {r * std::cos(angle), r * std::sin(angle), z});
-    }
-    xyz.insert(xyz.end(), extra.begin(), extra.end());
-    pcl_ufm::DelaunayFaces faces;
-    std::string error;
-    EXPECT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
-    pcl_ufm::buildTriangleTable(faces, xyz, table);
-    in_mesh.assign(table.triangleCount(), 0);
-    for (std::size_t t = 0; t < table.triangleCount(); ++t)
-      in_mesh[t] = table.opposite[2 * t + 1] == pcl_ufm::kNoOppositeVertex ? 1 : 0;
-  }
-
-  pcl_ufm::MeshTopology
-  topology() const
-  {
-    return topologyOf(table, in_mesh);
-  }
-};
 
 TEST(PieceAbsorption, PointsOnNoTriangleGoOntoTheSurface)
 {

@@ -3,11 +3,10 @@
 // fan.
 #include "delaunay_backend.h"
 #include "gabriel_test.h"
+#include "hull_mesh.h"
 #include "pinch_repair.h"
 #include "surface_points.h"
 #include "triangle_table.h"
-
-#include <pcl_ufm/mesh_topology.h>
 
 #include <gtest/gtest.h>
 
@@ -71,12 +70,7 @@ struct KissingSpheres {
   pcl_ufm::MeshTopology
   topology() const
   {
-    std::vector<pcl_ufm::Triangle> triangles;
-    for (std::size_t t = 0; t < in_mesh.size(); ++t)
-      if (in_mesh[t])
-        triangles.push_back(
-            {table.corners[3 * t], table.corners[3 * t + 1], table.corners[3 * t + 2]});
-    return pcl_ufm::computeMeshTopology(triangles, table.vertex_count);
+    return pcl_ufm::test::topologyOf(table, in_mesh);
   }
 };
 

@@ -111,6 +111,10 @@ struct ReconstructionStatistics {
    * manifold fill found): all fans but one left them, each replaced by a cap of
    * Delaunay triangles over its rim. */
   std::size_t unpinched_points = 0;
+  /** Holes the closing left (loops of boundary edges) closed at the end: by a cone from
+   * a point on no triangle where one sees the whole loop, else by a cap of Delaunay
+   * triangles over it. */
+  std::size_t capped_holes = 0;
   /** Points the closing left as a spike, a cap of three triangles over a face beside it
    * (reaching far across a thin gap, say), moved onto the face at them whose cap
    * reaches least far: the surface keeps its topology. */

@@ -64,6 +64,7 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("absorbed pieces: %zu\n", s.absorbed_pieces);
   std::printf("absorbed points: %zu\n", s.absorbed_points);
   std::printf("unpinched points: %zu\n", s.unpinched_points);
+  std::printf("capped holes: %zu\n", s.capped_holes);
   std::printf("recapped points: %zu\n", s.recapped_points);
   std::printf("closing bridging triangles: %zu\n", s.closing_bridging_triangles);
   std::printf("closing added triangles: %zu\n", s.closing_added_triangles);
