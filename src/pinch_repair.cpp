@@ -118,9 +118,10 @@ public:
   repair(std::uint32_t v, int depth)
   {
     for (const Move& move : movesAt(v)) {
-      if (checks_ >= kPinchRepairChecks)
+      if (checks_ >= kPinchRepairChecks || point_checks_ >= kPointChecks)
         return false;
       ++checks_;
+      ++point_checks_;
       const std::size_t mark = log_.size();
       flip(move.faces);
       const std::vector<std::uint32_t> open = openCorners(move.faces);
@@ -146,6 +147,13 @@ public:
     return true;
   }
 
+  /** A new point to repair: its own share of the search starts. */
+  void
+  startPoint()
+  {
+    point_checks_ = 0;
+  }
+
   std::vector<std::uint32_t>&
   log()
   {
@@ -163,7 +171,10 @@ public:
 private:
   /** Flips at most this many moves in all: a bound on the search on any cloud.
    */
-  static constexpr std::size_t kPinchRepairChecks = 1u << 20;
+  static constexpr std::size_t kPinchRepairChecks = 1u << 19;
+  /** At most this many for one point, so that a point with no repair near it cannot
+   * take the others' share (repairs on the raw bunny took up to 2,300). */
+  static constexpr std::size_t kPointChecks = 16384;
 
   void
   flip(const std::vector<std::uint32_t>& faces)
@@ -244,15 +255,22 @@ private:
         if (!faces.empty())
           add(oddFaces(std::move(faces)));
       }
-      for (std::size_t i = 0; i < cells.size(); ++i) {
+      for (std::size_t i = 0; i < cells.size(); ++i)
         add({cells[i].begin(), cells[i].end()});
-        for (std::size_t j = i + 1; j < cells.size(); ++j) {
-          std::vector<std::uint32_t> both(cells[i].begin(), cells[i].end());
-          both.insert(both.end(), cells[j].begin(), cells[j].end());
-          both = oddFaces(std::move(both));
-          if (both.size() == 6)
-            add(std::move(both));
-        }
+      // Two tetrahedra that share a face (met as equal faces in the sorted list).
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> face_cells;
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        for (const std::uint32_t t : cells[i])
+          face_cells.emplace_back(t, static_cast<std::uint32_t>(i));
+      std::sort(face_cells.begin(), face_cells.end());
+      for (std::size_t k = 0; k + 1 < face_cells.size(); ++k) {
+        if (face_cells[k].first != face_cells[k + 1].first)
+          continue;
+        const auto& a = cells[face_cells[k].second];
+        const auto& b = cells[face_cells[k + 1].second];
+        std::vector<std::uint32_t> both(a.begin(), a.end());
+        both.insert(both.end(), b.begin(), b.end());
+        add(oddFaces(std::move(both)));
       }
     }
     std::sort(moves.begin(), moves.end());
@@ -298,6 +316,7 @@ private:
   std::vector<std::uint8_t>& in_mesh_;
   std::vector<std::uint32_t> log_;
   std::size_t checks_ = 0;
+  std::size_t point_checks_ = 0;
 };
 
 } // namespace
@@ -317,6 +336,7 @@ unpinchPoints(const TriangleTable& table,
     // An earlier repair may have reached v.
     if (isClosedDisc(table, in_mesh, v) || fansAt(table, in_mesh, v).size() < 2)
       continue;
+    repairer.startPoint();
     if (!repairer.repair(v, kPinchRepairDepth))
       continue;
     ++report.points;
