@@ -63,7 +63,9 @@ holeAt(const TriangleTable& table,
 /** Whether every mesh edge at v has two mesh triangles: v one closed fan or several
  * (pinched, for unpinchPoints). */
 bool
-edgesOfTwo(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh, std::uint32_t v)
+edgesOfTwo(const TriangleTable& table,
+           const std::vector<std::uint8_t>& in_mesh,
+           std::uint32_t v)
 {
   const std::vector<std::uint32_t> ends = sortedLinkEnds(table, in_mesh, v);
   for (std::size_t i = 0; i < ends.size(); i += 2)
@@ -136,12 +138,13 @@ bestCone(const TriangleTable& table,
 
 HoleCappingReport
 capSmallHoles(const TriangleTable& table,
+              const std::vector<std::uint32_t>& open,
               std::vector<std::uint8_t>& in_mesh,
               std::vector<std::int8_t>& outward)
 {
   HoleCappingReport report;
   std::vector<std::uint32_t> faces;
-  for (const std::uint32_t v : unclosedPoints(table, in_mesh)) {
+  for (const std::uint32_t v : open) {
     // An earlier hole may have been this one.
     const std::vector<std::uint32_t> loop = holeAt(table, in_mesh, v);
     if (loop.empty() || *std::min_element(loop.begin(), loop.end()) != v)

@@ -23,11 +23,13 @@ struct HoleCappingReport {
  * squared size);
  * else the loop gets its least costly cap (bestCap). Kept only when every point of the
  * loop (and the cone's point) ends as one closed fan; Delaunay triangles only, so no
- * crossing can appear. Deterministic: holes by their lowest point. Where \a outward is
- * not empty, the triangles brought in get 0 (side unknown: the orientation takes their
- * neighbours'). */
+ * crossing can appear. Looks at the holes through \a open (the points that are not one
+ * closed fan, unclosedPoints). Deterministic: holes by their lowest point. Where \a
+ * outward is not empty, the triangles brought in get 0 (side unknown: the orientation
+ * takes their neighbours'). */
 HoleCappingReport
 capSmallHoles(const TriangleTable& table,
+              const std::vector<std::uint32_t>& open,
               std::vector<std::uint8_t>& in_mesh,
               std::vector<std::int8_t>& outward);
 

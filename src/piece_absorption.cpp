@@ -113,12 +113,10 @@ class Absorber {
   reachOf(std::uint32_t p) const
   {
     double reach = 0.0;
-    for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s)
-      if (in_mesh_[table_.vertex_triangles[s]]) {
-        std::uint32_t u, w;
-        table_.otherCorners(table_.vertex_triangles[s], p, u, w);
-        reach = std::max({reach, distance(p, u), distance(p, w)});
-      }
+    forEachMeshTriangleAt(
+        table_, in_mesh_, p, [&](std::uint32_t, std::uint32_t u, std::uint32_t w) {
+          reach = std::max({reach, distance(p, u), distance(p, w)});
+        });
     return reach;
   }
 

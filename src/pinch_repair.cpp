@@ -2,6 +2,7 @@
 #include "pinch_repair.h"
 
 #include "delaunay_cells.h"
+#include "disjoint_sets.h"
 #include "polygon_cap.h"
 #include "surface_points.h"
 
@@ -241,7 +242,14 @@ private:
           cells.push_back(faces);
       });
       std::sort(cells.begin(), cells.end());
-      const std::vector<std::uint32_t> side = sidesAt(cells);
+      // (face, tetrahedron), sorted: two tetrahedra that share a face are next to each
+      // other.
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> face_cells;
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        for (const std::uint32_t t : cells[i])
+          face_cells.emplace_back(t, static_cast<std::uint32_t>(i));
+      std::sort(face_cells.begin(), face_cells.end());
+      const std::vector<std::uint32_t> side = sidesAt(cells.size(), face_cells);
       const auto add = [&](std::vector<std::uint32_t> faces) {
         const double cost = addedCost(faces);
         if (cost < kInfeasible && !faces.empty())
@@ -257,12 +265,6 @@ private:
       }
       for (std::size_t i = 0; i < cells.size(); ++i)
         add({cells[i].begin(), cells[i].end()});
-      // Two tetrahedra that share a face (met as equal faces in the sorted list).
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> face_cells;
-      for (std::size_t i = 0; i < cells.size(); ++i)
-        for (const std::uint32_t t : cells[i])
-          face_cells.emplace_back(t, static_cast<std::uint32_t>(i));
-      std::sort(face_cells.begin(), face_cells.end());
       for (std::size_t k = 0; k + 1 < face_cells.size(); ++k) {
         if (face_cells[k].first != face_cells[k + 1].first)
           continue;
@@ -283,32 +285,19 @@ private:
   }
 
   /** Per tetrahedron (by its sorted faces): the lowest of those it is joined to
-   * through faces not in the mesh. */
+   * through faces not in the mesh. \a face_cells: (face, tetrahedron) sorted. */
   std::vector<std::uint32_t>
-  sidesAt(const std::vector<std::array<std::uint32_t, 4>>& cells) const
+  sidesAt(std::size_t cell_count,
+          const std::vector<std::pair<std::uint32_t, std::uint32_t>>& face_cells) const
   {
-    std::vector<std::uint32_t> side(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      side[i] = static_cast<std::uint32_t>(i);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> face_cells;
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      for (const std::uint32_t t : cells[i])
-        if (!in_mesh_[t])
-          face_cells.emplace_back(t, static_cast<std::uint32_t>(i));
-    std::sort(face_cells.begin(), face_cells.end());
-    const auto root = [&side](std::uint32_t i) {
-      while (side[i] != i)
-        i = side[i] = side[side[i]];
-      return i;
-    };
+    DisjointSets sets(cell_count);
     for (std::size_t k = 0; k + 1 < face_cells.size(); ++k)
-      if (face_cells[k].first == face_cells[k + 1].first) {
-        const std::uint32_t a = root(face_cells[k].second);
-        const std::uint32_t b = root(face_cells[k + 1].second);
-        side[std::max(a, b)] = std::min(a, b);
-      }
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      side[i] = root(static_cast<std::uint32_t>(i));
+      if (face_cells[k].first == face_cells[k + 1].first &&
+          !in_mesh_[face_cells[k].first])
+        sets.join(face_cells[k].second, face_cells[k + 1].second);
+    std::vector<std::uint32_t> side(cell_count);
+    for (std::size_t i = 0; i < cell_count; ++i)
+      side[i] = sets.find(static_cast<std::uint32_t>(i));
     return side;
   }
 
@@ -323,17 +312,14 @@ private:
 
 PinchRepairReport
 unpinchPoints(const TriangleTable& table,
+              const std::vector<std::uint32_t>& open,
               std::vector<std::uint8_t>& in_mesh,
               std::vector<std::int8_t>& outward)
 {
   PinchRepairReport report;
-  std::vector<std::uint32_t> pinched;
-  for (const std::uint32_t v : unclosedPoints(table, in_mesh))
-    if (fansAt(table, in_mesh, v).size() >= 2)
-      pinched.push_back(v);
   PinchRepairer repairer(table, in_mesh);
-  for (const std::uint32_t v : pinched) {
-    // An earlier repair may have reached v.
+  for (const std::uint32_t v : open) {
+    // Pinched, as it stands (an earlier repair may have reached v).
     if (isClosedDisc(table, in_mesh, v) || fansAt(table, in_mesh, v).size() < 2)
       continue;
     repairer.startPoint();

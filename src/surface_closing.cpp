@@ -138,8 +138,10 @@ closeSurface(const TriangleTable& table,
   // points (two sheets touching where no round found a manifold fill), made one fan by
   // moves of faces.
   if (left > 0) {
-    report.capped = capSmallHoles(table, in_mesh, outward);
-    report.unpinched = unpinchPoints(table, in_mesh, outward);
+    // A loop point the capping leaves as two fans was open before: one list for both.
+    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh);
+    report.capped = capSmallHoles(table, open, in_mesh, outward);
+    report.unpinched = unpinchPoints(table, open, in_mesh, outward);
   }
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.

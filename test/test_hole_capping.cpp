@@ -27,7 +27,10 @@ TEST(HoleCapping, PointOnNoTriangleClosesItsHoleAsACone)
   ASSERT_EQ(hull.topology().unused_vertices, 1u);
   std::vector<std::int8_t> outward(hull.table.triangleCount(), 1);
   const pcl_ufm::HoleCappingReport report =
-      pcl_ufm::capSmallHoles(hull.table, hull.in_mesh, outward);
+      pcl_ufm::capSmallHoles(hull.table,
+                             pcl_ufm::unclosedPoints(hull.table, hull.in_mesh),
+                             hull.in_mesh,
+                             outward);
   EXPECT_EQ(report.holes, 1u);
   EXPECT_EQ(report.cone_points, 1u);
   // The cone is the fan taken out: the same mesh, every point used.
@@ -60,7 +63,10 @@ TEST(HoleCapping, HoleWithNoPointInsideGetsACap)
   ASSERT_EQ(hull.topology().boundary_edges, 4u);
   std::vector<std::int8_t> outward;
   const pcl_ufm::HoleCappingReport report =
-      pcl_ufm::capSmallHoles(hull.table, hull.in_mesh, outward);
+      pcl_ufm::capSmallHoles(hull.table,
+                             pcl_ufm::unclosedPoints(hull.table, hull.in_mesh),
+                             hull.in_mesh,
+                             outward);
   EXPECT_EQ(report.holes, 1u);
   EXPECT_EQ(report.cone_points, 0u);
   EXPECT_EQ(report.added_triangles, 2u);
@@ -78,7 +84,10 @@ TEST(HoleCapping, ClosedSurfaceIsLeftAsItIs)
   const std::vector<std::uint8_t> before = hull.in_mesh;
   std::vector<std::int8_t> outward;
   const pcl_ufm::HoleCappingReport report =
-      pcl_ufm::capSmallHoles(hull.table, hull.in_mesh, outward);
+      pcl_ufm::capSmallHoles(hull.table,
+                             pcl_ufm::unclosedPoints(hull.table, hull.in_mesh),
+                             hull.in_mesh,
+                             outward);
   EXPECT_EQ(report.holes, 0u);
   EXPECT_EQ(hull.in_mesh, before);
 }

@@ -88,8 +88,8 @@ TEST(PinchRepair, KissingSpheresBecomeOneSurface)
 
   std::vector<std::int8_t> outward(table.triangleCount(), 1);
   const std::vector<std::uint8_t> mesh_before = spheres.in_mesh;
-  const pcl_ufm::PinchRepairReport report =
-      pcl_ufm::unpinchPoints(table, spheres.in_mesh, outward);
+  const pcl_ufm::PinchRepairReport report = pcl_ufm::unpinchPoints(
+      table, pcl_ufm::unclosedPoints(table, spheres.in_mesh), spheres.in_mesh, outward);
   EXPECT_EQ(report.points, 1u);
   EXPECT_GT(report.added_triangles, 0u);
   const pcl_ufm::MeshTopology after = spheres.topology();
@@ -139,7 +139,10 @@ TEST(PinchRepair, ClosedSurfaceIsLeftAsItIs)
   const std::vector<std::uint8_t> before = spheres.in_mesh;
   std::vector<std::int8_t> outward;
   const pcl_ufm::PinchRepairReport report =
-      pcl_ufm::unpinchPoints(spheres.table, spheres.in_mesh, outward);
+      pcl_ufm::unpinchPoints(spheres.table,
+                             pcl_ufm::unclosedPoints(spheres.table, spheres.in_mesh),
+                             spheres.in_mesh,
+                             outward);
   EXPECT_EQ(report.points, 0u);
   EXPECT_EQ(report.added_triangles, 0u);
   EXPECT_EQ(spheres.in_mesh, before);
