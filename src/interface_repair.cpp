@@ -12,7 +12,7 @@ std::size_t
 makeInterfaceManifold(const TriangleTable& table,
                       const MatchingIndices& indices,
                       const std::vector<std::uint8_t>& large,
-                      const std::vector<std::uint32_t>& node,
+                      const LargeArray<std::uint32_t>& node,
                       const std::vector<std::uint32_t>& node_names,
                       std::vector<std::uint8_t>& outside,
                       std::vector<std::uint8_t>& in_mesh)

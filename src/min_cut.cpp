@@ -37,7 +37,7 @@ MinCut::build()
   head_.resize(arcs);
   sister_.resize(arcs);
   residual_.resize(arcs);
-  std::vector<std::uint32_t> fill(first_.begin(), first_.end() - 1);
+  LargeArray<std::uint32_t> fill(first_.begin(), first_.end() - 1);
   for (const Edge& e : edges_) {
     const std::uint32_t ab = fill[e.a]++, ba = fill[e.b]++;
     head_[ab] = e.b;
@@ -47,7 +47,7 @@ MinCut::build()
     residual_[ab] = e.forward;
     residual_[ba] = e.backward;
   }
-  std::vector<Edge>().swap(edges_);
+  LargeArray<Edge>().swap(edges_);
 
   parent_.assign(nodes_, kFree);
   in_sink_tree_.assign(nodes_, 0);

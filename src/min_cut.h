@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
+
 #include <cstdint>
-#include <vector>
 
 namespace pcl_ufm {
 
@@ -52,28 +53,30 @@ class MinCut {
   void
   activate(std::uint32_t node);
 
+  // Huge-page arrays: a batch of the volume's closing has millions of arcs, and its
+  // graph's memory is fresh each time.
   std::size_t nodes_;
   // Edges as added, turned into CSR arcs by build().
   struct Edge {
     std::uint32_t a, b;
     double forward, backward;
   };
-  std::vector<Edge> edges_;
-  std::vector<double> terminal_; ///< source minus sink residual, per node
+  LargeArray<Edge> edges_;
+  LargeArray<double> terminal_; ///< source minus sink residual, per node
   double flow_ = 0.0;
 
-  std::vector<std::uint32_t> first_;  ///< nodes + 1: arcs of node i are first_[i]..
-  std::vector<std::uint32_t> head_;   ///< per arc
-  std::vector<std::uint32_t> sister_; ///< per arc: its reverse
-  std::vector<double> residual_;      ///< per arc
+  LargeArray<std::uint32_t> first_;  ///< nodes + 1: arcs of node i are first_[i]..
+  LargeArray<std::uint32_t> head_;   ///< per arc
+  LargeArray<std::uint32_t> sister_; ///< per arc: its reverse
+  LargeArray<double> residual_;      ///< per arc
 
-  std::vector<std::int32_t> parent_; ///< arc to the parent in its tree, or kFree etc.
-  std::vector<std::uint8_t> in_sink_tree_;
-  std::vector<std::uint32_t> stamp_, distance_;
-  std::vector<std::uint8_t> queued_;
-  std::vector<std::uint32_t> active_; ///< FIFO, read from active_head_
+  LargeArray<std::int32_t> parent_; ///< arc to the parent in its tree, or kFree etc.
+  LargeArray<std::uint8_t> in_sink_tree_;
+  LargeArray<std::uint32_t> stamp_, distance_;
+  LargeArray<std::uint8_t> queued_;
+  LargeArray<std::uint32_t> active_; ///< FIFO, read from active_head_
   std::size_t active_head_ = 0;
-  std::vector<std::uint32_t> orphans_;
+  LargeArray<std::uint32_t> orphans_;
   std::uint32_t time_ = 0;
 };
 

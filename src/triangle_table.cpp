@@ -71,7 +71,7 @@ buildTriangleTable(DelaunayFaces& faces,
 
   // Canonical numbering: bucket by lowest corner (counting sort), then order each
   // bucket by the other two corners.
-  std::vector<std::uint32_t> order(triangle_count);
+  LargeArray<std::uint32_t> order(triangle_count);
   {
     std::vector<std::uint32_t> bucket_start(n + 1, 0);
     for (std::size_t t = 0; t < triangle_count; ++t)
@@ -156,7 +156,7 @@ buildTriangleTable(DelaunayFaces& faces,
     side_start[table.corners[3 * t + 1] + 1] += 1;
   }
   std::partial_sum(side_start.begin(), side_start.end(), side_start.begin());
-  std::vector<Side> sides(3 * triangle_count);
+  LargeArray<Side> sides(3 * triangle_count);
   {
     std::vector<std::uint32_t> fill(side_start.begin(), side_start.end() - 1);
     for (std::size_t t = 0; t < triangle_count; ++t) {

@@ -21,6 +21,9 @@ constexpr int kStallIterations = 5;
 /** Fewer points than this are rebuilt on one thread. */
 constexpr std::size_t kParallelRebuildPoints = 2048;
 
+/** Fewer changed points than this are propagated on one thread. */
+constexpr std::size_t kParallelPropagatePoints = 1024;
+
 /** A candidate triangle with its place in the removal queue. */
 struct QueueEntry {
   std::uint64_t key;      ///< the four levels, packed; smaller is removed first
@@ -68,6 +71,30 @@ int
 threadCount(unsigned int threads)
 {
   return threads == 0 ? 1 : static_cast<int>(threads);
+}
+
+/** collect(i, out) for i in 0..count-1 on \a workers threads, each over a contiguous
+ * block, the blocks joined in order: what one thread would have appended. */
+template <class Collect>
+std::vector<std::uint32_t>
+collectInBlocks(std::size_t count, int workers, Collect collect)
+{
+  std::vector<std::vector<std::uint32_t>> parts(static_cast<std::size_t>(workers));
+#pragma omp parallel for num_threads(workers) schedule(static, 1)
+  for (int b = 0; b < workers; ++b) {
+    const std::size_t begin = count * std::size_t(b) / std::size_t(workers);
+    const std::size_t end = count * (std::size_t(b) + 1) / std::size_t(workers);
+    for (std::size_t i = begin; i < end; ++i)
+      collect(i, parts[b]);
+  }
+  if (workers == 1)
+    return std::move(parts[0]);
+  std::vector<std::uint32_t> joined;
+  for (std::vector<std::uint32_t>& part : parts) {
+    joined.insert(joined.end(), part.begin(), part.end());
+    std::vector<std::uint32_t>().swap(part);
+  }
+  return joined;
 }
 
 } // namespace
@@ -202,51 +229,100 @@ UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int
 }
 
 std::vector<std::uint32_t>
-UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points)
+UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
+                            bool independent,
+                            unsigned int threads)
 {
-  // Triangles whose absolute index changed.
-  std::vector<std::uint32_t> changed_triangles;
-  for (const std::uint32_t v : changed_points)
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
-         ++s) {
-      const std::uint32_t t = table_.vertex_triangles[s];
-      if (indices_.refreshAbsolute(table_, in_umbrella_, t))
-        changed_triangles.push_back(t);
-    }
+  // Every step refreshes entries that no other item of the same step writes, and every
+  // list is deduplicated by marks before it is worked on in parallel: the indices, and
+  // the sorted result, are those of a serial pass in any order.
+  const int workers =
+      changed_points.size() >= kParallelPropagatePoints ? threadCount(threads) : 1;
+  if (edge_mark_.empty()) {
+    edge_mark_.assign(table_.edgeCount(), 0);
+    triangle_mark_.assign(table_.triangleCount(), 0);
+    point_mark_.assign(table_.vertex_count, 0);
+  }
 
-  // Their edges' maxima, then the neighbouring index of every triangle on those edges.
+  // Triangles whose absolute index changed. Points of one colour class share no
+  // triangle (they are not Delaunay neighbours); a Jacobi class is refreshed serially.
+  const std::vector<std::uint32_t> changed_triangles = collectInBlocks(
+      changed_points.size(), independent ? workers : 1,
+      [this, &changed_points](std::size_t i, std::vector<std::uint32_t>& out) {
+        const std::uint32_t v = changed_points[i];
+        for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+             ++s) {
+          const std::uint32_t t = table_.vertex_triangles[s];
+          if (indices_.refreshAbsolute(table_, in_umbrella_, t))
+            out.push_back(t);
+        }
+      });
+
+  // Their edges' maxima.
   std::vector<std::uint32_t> edges;
   edges.reserve(3 * changed_triangles.size());
   for (const std::uint32_t t : changed_triangles)
-    for (int j = 0; j < 3; ++j)
-      edges.push_back(table_.triangle_edges[3 * t + j]);
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::vector<std::uint32_t> input_changed = changed_triangles;
-  for (const std::uint32_t e : edges)
-    indices_.refreshEdge(table_, e);
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t e = table_.triangle_edges[3 * t + j];
+      if (!edge_mark_[e]) {
+        edge_mark_[e] = 1;
+        edges.push_back(e);
+      }
+    }
+#pragma omp parallel for schedule(static, 4096) num_threads(workers)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(edges.size()); ++i) {
+    indices_.refreshEdge(table_, edges[i]);
+    edge_mark_[edges[i]] = 0;
+  }
+
+  // The neighbouring index of every triangle on those edges (each once); a triangle
+  // whose absolute index changed counts as changed whatever its neighbouring index.
+  constexpr std::uint8_t kListed = 1, kAbsoluteChanged = 2;
+  std::vector<std::uint32_t> triangles;
+  for (const std::uint32_t t : changed_triangles)
+    triangle_mark_[t] = kAbsoluteChanged;
   for (const std::uint32_t e : edges)
     for (std::uint32_t i = table_.edge_offsets[e]; i < table_.edge_offsets[e + 1]; ++i) {
       const std::uint32_t t = table_.edge_triangles[i];
-      if (indices_.refreshNeighbouring(table_, t))
-        input_changed.push_back(t);
+      if (triangle_mark_[t] & kListed)
+        continue;
+      triangle_mark_[t] |= kListed;
+      triangles.push_back(t);
     }
+  std::vector<std::uint8_t> input_changed(triangles.size());
+#pragma omp parallel for schedule(static, 4096) num_threads(workers)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(triangles.size()); ++i) {
+    const std::uint32_t t = triangles[i];
+    const bool neighbouring = indices_.refreshNeighbouring(table_, t);
+    input_changed[i] = neighbouring || triangle_mark_[t] & kAbsoluteChanged ? 1 : 0;
+    triangle_mark_[t] = 0;
+  }
 
   // Points that see a changed index: their matched state may change, and if unmatched
   // their removal queue did.
   std::vector<std::uint32_t> points;
-  points.reserve(3 * input_changed.size());
-  for (const std::uint32_t t : input_changed)
-    for (int k = 0; k < 3; ++k)
-      points.push_back(table_.corners[3 * t + k]);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    if (input_changed[i])
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = table_.corners[3 * triangles[i] + k];
+        if (!point_mark_[v]) {
+          point_mark_[v] = 1;
+          points.push_back(v);
+        }
+      }
   std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
+  std::vector<std::uint8_t> now(points.size());
+#pragma omp parallel for schedule(static, 1024) num_threads(workers)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(points.size()); ++i) {
+    now[i] = isFullyMatched(points[i]) ? 1 : 0;
+    point_mark_[points[i]] = 0;
+  }
   std::vector<std::uint32_t> to_rebuild;
-  for (const std::uint32_t v : points) {
-    const std::uint8_t now = isFullyMatched(v) ? 1 : 0;
-    matched_count_ = matched_count_ - matched_[v] + now;
-    matched_[v] = now;
-    if (!now)
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::uint32_t v = points[i];
+    matched_count_ = matched_count_ - matched_[v] + now[i];
+    matched_[v] = now[i];
+    if (!now[i])
       to_rebuild.push_back(v);
   }
   return to_rebuild;
@@ -326,7 +402,8 @@ UmbrellaMatching::iterate(int maximum_iterations,
       const std::vector<std::uint32_t> changed_points = rebuild(points, threads);
       rebuilt_umbrellas += points.size();
       any_change = any_change || !changed_points.empty();
-      for (const std::uint32_t v : propagate(changed_points))
+      for (const std::uint32_t v :
+           propagate(changed_points, schedule == Schedule::coloured, threads))
         if (!pending[v]) {
           pending[v] = 1;
           next.push_back(v);
@@ -361,6 +438,9 @@ UmbrellaMatching::releaseUmbrellas()
 {
   std::vector<std::uint8_t>().swap(in_umbrella_);
   std::vector<std::uint32_t>().swap(colour_);
+  std::vector<std::uint8_t>().swap(edge_mark_);
+  std::vector<std::uint8_t>().swap(triangle_mark_);
+  std::vector<std::uint8_t>().swap(point_mark_);
 }
 
 std::vector<std::uint32_t>

@@ -97,9 +97,14 @@ class UmbrellaMatching {
   std::vector<std::uint32_t>
   rebuild(const std::vector<std::uint32_t>& points, unsigned int threads);
   /** Brings the indices up to date after \a changed_points changed their umbrellas and
-   * returns the unmatched points whose inputs changed (the next ones to rebuild). */
+   * returns the unmatched points whose inputs changed (the next ones to rebuild),
+   * ascending. \a independent: no two of the points share a triangle (one colour
+   * class), so that their triangles can be refreshed in parallel. The result does not
+   * depend on the thread count. */
   std::vector<std::uint32_t>
-  propagate(const std::vector<std::uint32_t>& changed_points);
+  propagate(const std::vector<std::uint32_t>& changed_points,
+            bool independent,
+            unsigned int threads);
   bool
   isFullyMatched(std::uint32_t v) const;
   /** The levels below the matching indices: geometric index, then size descending. */
@@ -116,6 +121,8 @@ class UmbrellaMatching {
   MatchingIndices indices_;
   std::vector<std::uint8_t> matched_;
   std::size_t matched_count_ = 0;
+  // propagate()'s marks (all 0 between calls): touched edges, triangles, points.
+  std::vector<std::uint8_t> edge_mark_, triangle_mark_, point_mark_;
   bool yield_own_picks_ = false;
   const std::vector<std::uint8_t>* geometric_index_ = nullptr;
   std::vector<std::uint32_t> colour_; ///< scratch of colourClasses, kNoColour between

@@ -181,7 +181,7 @@ class VolumeLabeller {
   const double typical_;
   const unsigned int threads_;
 
-  std::vector<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNoCell
+  LargeArray<std::uint32_t> node_;  ///< per tetrahedron name: its node, or kNoCell
   std::vector<std::uint8_t> large_;  ///< per point: in this batch's region
   std::vector<std::uint8_t> band_;   ///< per point: in the region or next to it
   std::vector<std::uint32_t> region_;

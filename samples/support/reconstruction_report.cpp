@@ -50,6 +50,11 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("unmatched points: %zu\n", s.unmatched_points);
   std::printf("iterations: %d\n", s.iterations);
   std::printf("stop reason: %s\n", toString(s.stop_reason));
+  // Matched points after the initial umbrellas, then after each iteration.
+  std::printf("matched per iteration:");
+  for (const std::size_t matched : s.matched_per_iteration)
+    std::printf(" %zu", matched);
+  std::printf("\n");
   std::printf("initial fallback points: %zu\n", s.initial_fallback_points);
   std::printf("umbrella-less points: %zu\n", s.umbrella_less_points);
   std::printf("volumetric regions: %zu\n", s.volumetric_regions);
