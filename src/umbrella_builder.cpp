@@ -42,27 +42,39 @@ UmbrellaBuilder::build(const std::vector<LinkEdge>& queue,
   if (k < 3)
     return;
 
-  // Local node numbers for the link graph.
-  node_ids_.clear();
-  for (const LinkEdge& edge : queue) {
-    node_ids_.push_back(edge.a);
-    node_ids_.push_back(edge.b);
+  // Local node numbers for the link graph, in the order first met (the umbrella does
+  // not depend on them), through an open-addressing table of vertex ids.
+  std::size_t slots = 16;
+  while (slots < 4 * std::size_t(k))
+    slots *= 2;
+  if (slot_key_.size() < slots) {
+    slot_key_.assign(slots, kEmptySlot);
+    slot_node_.resize(slots);
   }
-  std::sort(node_ids_.begin(), node_ids_.end());
-  node_ids_.erase(std::unique(node_ids_.begin(), node_ids_.end()), node_ids_.end());
-  const auto m = static_cast<std::uint32_t>(node_ids_.size());
+  const std::size_t mask = slots - 1;
+  node_slots_.clear();
   endpoints_.resize(2 * k);
-  degree_.assign(m, 0);
+  degree_.clear();
   for (std::uint32_t p = 0; p < k; ++p) {
     const std::uint32_t ends[2] = {queue[p].a, queue[p].b};
     for (int e = 0; e < 2; ++e) {
-      const auto node = static_cast<std::uint32_t>(
-          std::lower_bound(node_ids_.begin(), node_ids_.end(), ends[e]) -
-          node_ids_.begin());
+      std::size_t slot = (ends[e] * std::size_t(0x9E3779B1u)) >> 7 & mask;
+      while (slot_key_[slot] != kEmptySlot && slot_key_[slot] != ends[e])
+        slot = (slot + 1) & mask;
+      if (slot_key_[slot] == kEmptySlot) {
+        slot_key_[slot] = ends[e];
+        slot_node_[slot] = static_cast<std::uint32_t>(node_slots_.size());
+        node_slots_.push_back(static_cast<std::uint32_t>(slot));
+        degree_.push_back(0);
+      }
+      const std::uint32_t node = slot_node_[slot];
       endpoints_[2 * p + e] = node;
       ++degree_[node];
     }
   }
+  for (const std::uint32_t slot : node_slots_)
+    slot_key_[slot] = kEmptySlot;
+  const auto m = static_cast<std::uint32_t>(node_slots_.size());
   incidence_offsets_.assign(m + 1, 0);
   for (std::uint32_t node = 0; node < m; ++node)
     incidence_offsets_[node + 1] = incidence_offsets_[node] + degree_[node];

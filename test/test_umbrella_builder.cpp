@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
+#include <random>
 
 using pcl_ufm::LinkEdge;
 using pcl_ufm::UmbrellaBuilder;
@@ -130,6 +132,52 @@ TEST(UmbrellaBuilder, ReusedBuilderGivesTheSameResult)
   builder.build(queue, second);
   EXPECT_EQ(first, second);
   EXPECT_EQ(other, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(UmbrellaBuilder, LargeLinksAndVertexNumbersDoNotChangeTheUmbrella)
+{
+  // Random link graphs of 3 to 400 edges (so that the builder's table of vertex numbers
+  // grows, shrinks and is reused): the kept positions are the same after the vertices
+  // are renumbered by any bijection, huge numbers included.
+  std::mt19937 random(11);
+  UmbrellaBuilder builder;
+  std::size_t kept_some = 0;
+  for (int round = 0; round < 300; ++round) {
+    const std::uint32_t nodes = 3 + random() % 200;
+    const std::uint32_t edges = 3 + random() % 400;
+    std::vector<LinkEdge> queue;
+    // A cycle through every node, then chords: there is always something to carve.
+    for (std::uint32_t i = 0; i < nodes; ++i)
+      queue.push_back({i, (i + 1) % nodes});
+    while (queue.size() < edges) {
+      const std::uint32_t a = random() % nodes, b = random() % nodes;
+      if (a != b)
+        queue.push_back({a, b});
+    }
+    std::shuffle(queue.begin(), queue.end(), random);
+    std::vector<std::uint32_t> name(nodes);
+    std::iota(name.begin(), name.end(), 0u);
+    std::shuffle(name.begin(), name.end(), random);
+    std::vector<LinkEdge> renamed;
+    for (const LinkEdge& e : queue)
+      renamed.push_back({0xfffffff0u - 7919u * name[e.a], 0xfffffff0u - 7919u * name[e.b]});
+    std::vector<std::uint32_t> plain, relabelled;
+    builder.build(queue, plain);
+    builder.build(renamed, relabelled);
+    EXPECT_EQ(plain, relabelled) << "round " << round;
+    // What the builder keeps is one cycle of the queue's edges.
+    if (!plain.empty()) {
+      ++kept_some;
+      std::vector<int> degree(nodes, 0);
+      for (const std::uint32_t position : plain) {
+        ++degree[queue[position].a];
+        ++degree[queue[position].b];
+      }
+      for (std::uint32_t v = 0; v < nodes; ++v)
+        EXPECT_TRUE(degree[v] == 0 || degree[v] == 2) << "round " << round;
+    }
+  }
+  EXPECT_GT(kept_some, 150u);
 }
 
 } // namespace
