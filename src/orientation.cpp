@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "orientation.h"
 
+#include "large_array.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -17,7 +19,7 @@ constexpr std::uint32_t kNone = 0xffffffffu;
  * triangles; kNone elsewhere. The sides are bucketed by their lower endpoint (a counting
  * sort, linear in the triangles) and each bucket, a handful of sides, sorted by the
  * other endpoint. */
-std::vector<std::uint32_t>
+LargeArray<std::uint32_t>
 sideNeighbours(const std::vector<std::array<std::uint32_t, 3>>& triangles)
 {
   const std::size_t count = triangles.size();
@@ -32,7 +34,8 @@ sideNeighbours(const std::vector<std::array<std::uint32_t, 3>>& triangles)
   for (std::uint32_t v = 0; v < vertices; ++v)
     offsets[v + 1] += offsets[v];
   // Per side: its higher endpoint and 3t + k, in buckets of the lower endpoint.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> sides(3 * count);
+  // Huge pages: at a million points these are tens of MB, fresh at every call.
+  LargeArray<std::pair<std::uint32_t, std::uint32_t>> sides(3 * count);
   {
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t t = 0; t < count; ++t)
@@ -42,7 +45,7 @@ sideNeighbours(const std::vector<std::array<std::uint32_t, 3>>& triangles)
                                          static_cast<std::uint32_t>(3 * t + k)};
       }
   }
-  std::vector<std::uint32_t> neighbour(3 * count, kNone);
+  LargeArray<std::uint32_t> neighbour(3 * count, kNone);
   for (std::uint32_t v = 0; v < vertices; ++v) {
     const auto begin = sides.begin() + offsets[v], end = sides.begin() + offsets[v + 1];
     std::sort(begin, end);
@@ -88,7 +91,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   const bool hinted = !hints.empty();
   const std::size_t count = triangles.size();
   // Neighbour across each side, when the edge has exactly two triangles.
-  std::vector<std::uint32_t> neighbour = sideNeighbours(triangles);
+  LargeArray<std::uint32_t> neighbour = sideNeighbours(triangles);
 
   // Reversing a triangle swaps corners 1 and 2, so its sides 0 (c0 c1) and 2 (c2 c0)
   // trade places.

@@ -100,13 +100,41 @@ closeSurface(const TriangleTable& table,
     }
   }
   settle();
+  // What is still open: holes whose loop a point on no triangle, or a cap of Delaunay
+  // triangles, closes (a point of the loop may then be two closed fans); then pinched
+  // points (two sheets touching where no round found a manifold fill), made one fan by
+  // moves of faces.
+  const auto repair = [&]() {
+    // A loop point the capping leaves as two fans was open before: one list for both.
+    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh);
+    report.capped = capSmallHoles(table, open, in_mesh, outward);
+    report.unpinched = unpinchPoints(table, open, in_mesh, outward);
+  };
+  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh) : 0;
+  // The repairs are local and cheap, a round through the volume is neither (on the noisy
+  // Igea 1M, 2 s for nothing): where the repairs alone close everything, no round is
+  // tried. Where they do not, the rounds go first, on the mesh as it was, and the
+  // repairs after them (repaired first, the raw bunny's failing round took 50 s more).
+  if (left > 0) {
+    const SurfaceClosingReport report_before = report;
+    const std::vector<std::uint8_t> mesh_before = in_mesh;
+    const std::vector<std::int8_t> outward_before = outward;
+    repair();
+    if (openOrSmallPoints(table, in_mesh) == 0) {
+      left = 0;
+    }
+    else {
+      report = report_before;
+      in_mesh = mesh_before;
+      outward = outward_before;
+    }
+  }
   // With the bubbles gone the volume sees another surface: what is still open (on the
   // shuffled dragon, clusters beside absorbed bubbles) goes through the volume and the
   // exact closing again, while that helps, at most kClosingExtraRounds times.
   // A round is undone if it closed nothing more, or if it reached far (a triangle with
   // an edge over kAbsorptionEdgeRatio typical ones: far outliers, which the volume at any
   // size would tie to the surface, stay apart).
-  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh) : 0;
   const double far = left > 0 ? kAbsorptionEdgeRatio * medianLongestEdge(table, xyz, in_mesh)
                               : 0.0;
   while (left > 0 && report.extra_rounds < kClosingExtraRounds) {
@@ -133,16 +161,8 @@ closeSurface(const TriangleTable& table,
     ++report.extra_rounds;
     left = now;
   }
-  // What is still open: holes whose loop a point on no triangle, or a cap of Delaunay
-  // triangles, closes (a point of the loop may then be two closed fans); then pinched
-  // points (two sheets touching where no round found a manifold fill), made one fan by
-  // moves of faces.
-  if (left > 0) {
-    // A loop point the capping leaves as two fans was open before: one list for both.
-    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh);
-    report.capped = capSmallHoles(table, open, in_mesh, outward);
-    report.unpinched = unpinchPoints(table, open, in_mesh, outward);
-  }
+  if (left > 0)
+    repair();
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.
   const std::size_t added = volume.added_triangles + closing.added_triangles +

@@ -30,12 +30,12 @@ collectLink(const TriangleTable& table,
  * holds fewer than 1 / kSmallComponentRatio of the largest one's points. */
 std::vector<std::uint32_t>
 smallOnes(DisjointSets& components,
-          const std::vector<std::uint32_t>& first_triangle,
+          const LargeArray<std::uint32_t>& first_triangle,
           std::size_t triangle_count)
 {
   const auto n = static_cast<std::uint32_t>(first_triangle.size());
   LargeArray<std::uint32_t> points_in(triangle_count, 0);
-  std::vector<std::uint32_t> component_of_point(n, kNone);
+  LargeArray<std::uint32_t> component_of_point(n, kNone);
   std::uint32_t largest = 0;
   for (std::uint32_t v = 0; v < n; ++v)
     if (first_triangle[v] != kNone) {
@@ -114,16 +114,17 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
   // The mesh triangles at each point, ascending (as in the point's Delaunay list), from
   // one pass over the triangles: reading in_mesh through every point's Delaunay list
   // instead misses the cache at nearly every one of the dozens of triangles per point.
-  std::vector<std::uint32_t> offsets(std::size_t(n) + 1, 0);
+  // Huge-page arrays: this runs a dozen times in a closing, each time on fresh memory.
+  LargeArray<std::uint32_t> offsets(std::size_t(n) + 1, 0);
   for (std::size_t t = 0; t < triangle_count; ++t)
     if (in_mesh[t])
       for (int k = 0; k < 3; ++k)
         ++offsets[table.corners[3 * t + k] + 1];
   for (std::uint32_t v = 0; v < n; ++v)
     offsets[v + 1] += offsets[v];
-  std::vector<std::uint32_t> at(offsets[n]);
+  LargeArray<std::uint32_t> at(offsets[n]);
   {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    LargeArray<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t t = 0; t < triangle_count; ++t)
       if (in_mesh[t])
         for (int k = 0; k < 3; ++k)
@@ -132,7 +133,7 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
   // Components of mesh triangles joined across edges: at each point v, the triangles
   // on an edge (v, w) with w > v are joined, so that each edge is seen once.
   DisjointSets components(triangle_count);
-  std::vector<std::uint32_t> first_triangle(n, kNone);
+  LargeArray<std::uint32_t> first_triangle(n, kNone);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
   std::vector<std::uint32_t> ends;
   for (std::uint32_t v = 0; v < n; ++v) {
