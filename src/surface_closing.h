@@ -38,10 +38,11 @@ constexpr std::size_t kClosingExtraRounds = 2;
  * leave points open, their clusters (any size) go through the volume once more and the
  * exact closing runs again; then no edge keeps more than two triangles, and small
  * pieces and points on no triangle are absorbed (absorbSmallPieces); where points are
- * still open or on small pieces, the retry and the absorption run again while they
- * help (kClosingExtraRounds); where points are still open, pinched ones (two closed
- * fans) are made one fan (unpinchPoints) and holes capped (capSmallHoles); last,
- * spikes are moved (recapSpikes).
+ * still open or on small pieces, holes are capped (capSmallHoles) and pinched points
+ * (two closed fans) made one fan (unpinchPoints), kept if that closes everything; else
+ * that is undone, the retry and the absorption run again while they help
+ * (kClosingExtraRounds), and the caps and pinch moves follow; last, spikes are moved
+ * (recapSpikes).
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
  * On a cancel the mesh is left partly closed and the report says so. The result does
  * not depend on \a threads. */
