@@ -5,6 +5,7 @@
 #include "surface_points.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace pcl_ufm {
 
@@ -110,23 +111,35 @@ closeSurface(const TriangleTable& table,
     report.capped = capSmallHoles(table, open, in_mesh, outward);
     report.unpinched = unpinchPoints(table, open, in_mesh, outward);
   };
+  // The state the rounds below may go back to.
+  struct Snapshot {
+    SurfaceClosingReport report;
+    std::vector<std::uint8_t> in_mesh;
+    std::vector<std::int8_t> outward;
+  };
+  const auto take = [&]() { return Snapshot{report, in_mesh, outward}; };
+  const auto restore = [&](Snapshot& snapshot) {
+    report = std::move(snapshot.report);
+    in_mesh = std::move(snapshot.in_mesh);
+    outward = std::move(snapshot.outward);
+  };
   std::size_t left = troubled ? openOrSmallPoints(table, in_mesh) : 0;
   // The repairs are local and cheap, a round through the volume is neither (on the noisy
   // Igea 1M, 2 s for nothing): where the repairs alone close everything, no round is
   // tried. Where they do not, the rounds go first, on the mesh as it was, and the
   // repairs after them (repaired first, the raw bunny's failing round took 50 s more).
+  Snapshot repaired;
+  bool have_repaired = false;
   if (left > 0) {
-    const SurfaceClosingReport report_before = report;
-    const std::vector<std::uint8_t> mesh_before = in_mesh;
-    const std::vector<std::int8_t> outward_before = outward;
+    Snapshot before = take();
     repair();
     if (openOrSmallPoints(table, in_mesh) == 0) {
       left = 0;
     }
     else {
-      report = report_before;
-      in_mesh = mesh_before;
-      outward = outward_before;
+      repaired = take();
+      have_repaired = true;
+      restore(before);
     }
   }
   // With the bubbles gone the volume sees another surface: what is still open (on the
@@ -138,9 +151,7 @@ closeSurface(const TriangleTable& table,
   const double far = left > 0 ? kAbsorptionEdgeRatio * medianLongestEdge(table, xyz, in_mesh)
                               : 0.0;
   while (left > 0 && report.extra_rounds < kClosingExtraRounds) {
-    const SurfaceClosingReport report_before = report;
-    const std::vector<std::uint8_t> mesh_before = in_mesh;
-    const std::vector<std::int8_t> outward_before = outward;
+    Snapshot before = take();
     retry();
     if (progress.cancelled()) {
       report.cancelled = true;
@@ -150,18 +161,20 @@ closeSurface(const TriangleTable& table,
     const std::size_t now = openOrSmallPoints(table, in_mesh);
     bool reached_far = false;
     for (std::size_t t = 0; t < in_mesh.size() && !reached_far; ++t)
-      reached_far = in_mesh[t] && !mesh_before[t] &&
+      reached_far = in_mesh[t] && !before.in_mesh[t] &&
                     !(longestEdgeSquared(table, xyz, t) <= far * far);
     if (now >= left || reached_far) {
-      report = report_before;
-      in_mesh = mesh_before;
-      outward = outward_before;
+      restore(before);
       break;
     }
     ++report.extra_rounds;
     left = now;
   }
-  if (left > 0)
+  // Where no round was kept the mesh is the one the repairs were tried on: their result
+  // is known already.
+  if (left > 0 && have_repaired && report.extra_rounds == 0)
+    restore(repaired);
+  else if (left > 0)
     repair();
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "umbrella_matching.h"
 
+#include "ordered_blocks.h"
 #include "umbrella_builder.h"
 
 #include <algorithm>
@@ -71,30 +72,6 @@ int
 threadCount(unsigned int threads)
 {
   return threads == 0 ? 1 : static_cast<int>(threads);
-}
-
-/** collect(i, out) for i in 0..count-1 on \a workers threads, each over a contiguous
- * block, the blocks joined in order: what one thread would have appended. */
-template <class Collect>
-std::vector<std::uint32_t>
-collectInBlocks(std::size_t count, int workers, Collect collect)
-{
-  std::vector<std::vector<std::uint32_t>> parts(static_cast<std::size_t>(workers));
-#pragma omp parallel for num_threads(workers) schedule(static, 1)
-  for (int b = 0; b < workers; ++b) {
-    const std::size_t begin = count * std::size_t(b) / std::size_t(workers);
-    const std::size_t end = count * (std::size_t(b) + 1) / std::size_t(workers);
-    for (std::size_t i = begin; i < end; ++i)
-      collect(i, parts[b]);
-  }
-  if (workers == 1)
-    return std::move(parts[0]);
-  std::vector<std::uint32_t> joined;
-  for (std::vector<std::uint32_t>& part : parts) {
-    joined.insert(joined.end(), part.begin(), part.end());
-    std::vector<std::uint32_t>().swap(part);
-  }
-  return joined;
 }
 
 } // namespace
@@ -246,7 +223,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
 
   // Triangles whose absolute index changed. Points of one colour class share no
   // triangle (they are not Delaunay neighbours); a Jacobi class is refreshed serially.
-  const std::vector<std::uint32_t> changed_triangles = collectInBlocks(
+  const std::vector<std::uint32_t> changed_triangles = joinBlocks(collectInOrderedBlocks(
       changed_points.size(), independent ? workers : 1,
       [this, &changed_points](std::size_t i, std::vector<std::uint32_t>& out) {
         const std::uint32_t v = changed_points[i];
@@ -256,7 +233,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
           if (indices_.refreshAbsolute(table_, in_umbrella_, t))
             out.push_back(t);
         }
-      });
+      }));
 
   // Their edges' maxima.
   std::vector<std::uint32_t> edges;

@@ -6,6 +6,7 @@
 #include "hole_closing.h"
 #include "interface_repair.h"
 #include "min_cut.h"
+#include "ordered_blocks.h"
 #include "orientation.h"
 #include "surface_points.h"
 
@@ -329,18 +330,7 @@ template <class Collect>
 std::vector<std::vector<std::uint32_t>>
 VolumeLabeller::inOrder(std::size_t count, Collect collect) const
 {
-  // Contiguous blocks of items, one a thread, joined in block order: the same sequence
-  // as one thread's for any thread count.
-  const std::size_t blocks = count >= kParallelItems ? threads_ : 1;
-  std::vector<std::vector<std::uint32_t>> out(blocks);
-#pragma omp parallel for num_threads(static_cast<int>(blocks)) schedule(static, 1)
-  for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
-    const std::size_t begin = count * std::size_t(b) / blocks;
-    const std::size_t end = count * (std::size_t(b) + 1) / blocks;
-    for (std::size_t i = begin; i < end; ++i)
-      collect(i, out[b]);
-  }
-  return out;
+  return collectInOrderedBlocks(count, count >= kParallelItems ? threads_ : 1, collect);
 }
 
 void

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pcl_ufm {
+
+/** collect(i, out) for the items 0..count-1, split into \a blocks contiguous blocks, one
+ * a thread: the parts, joined in block order, are what one thread would have appended,
+ * whatever the number of blocks. */
+template <class Collect>
+std::vector<std::vector<std::uint32_t>>
+collectInOrderedBlocks(std::size_t count, std::size_t blocks, Collect collect)
+{
+  std::vector<std::vector<std::uint32_t>> parts(blocks);
+#pragma omp parallel for num_threads(static_cast<int>(blocks)) schedule(static, 1)
+  for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+    const std::size_t begin = count * std::size_t(b) / blocks;
+    const std::size_t end = count * (std::size_t(b) + 1) / blocks;
+    for (std::size_t i = begin; i < end; ++i)
+      collect(i, parts[b]);
+  }
+  return parts;
+}
+
+/** The parts of collectInOrderedBlocks joined in order (each freed once copied). */
+inline std::vector<std::uint32_t>
+joinBlocks(std::vector<std::vector<std::uint32_t>> parts)
+{
+  if (parts.size() == 1)
+    return std::move(parts[0]);
+  std::vector<std::uint32_t> joined;
+  for (std::vector<std::uint32_t>& part : parts) {
+    joined.insert(joined.end(), part.begin(), part.end());
+    std::vector<std::uint32_t>().swap(part);
+  }
+  return joined;
+}
+
+} // namespace pcl_ufm
