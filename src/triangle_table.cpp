@@ -56,6 +56,121 @@ medianLongestEdge(const TriangleTable& table,
       medianLongestEdgeSquared(table, xyz, [&in_mesh](std::size_t t) { return in_mesh[t] != 0; }));
 }
 
+namespace {
+
+constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
+
+/** The sides of the triangles at \a a that end above it, as (upper corner, side), in
+ * ascending triangle order: side k as in TriangleTable::triangle_edges. */
+template <typename Visit>
+void
+forUpperSides(const TriangleTable& table, std::uint32_t a, Visit visit)
+{
+  for (std::uint32_t s = table.vertex_offsets[a]; s < table.vertex_offsets[a + 1]; ++s) {
+    const std::uint32_t t = table.vertex_triangles[s];
+    const std::uint32_t* c = &table.corners[3 * t];
+    if (c[0] == a) {
+      visit(c[1], 3 * t);
+      visit(c[2], 3 * t + 1);
+    }
+    else if (c[1] == a)
+      visit(c[2], 3 * t + 2);
+  }
+}
+
+/** Puts in \a uppers the distinct upper ends of the sides at \a a, in the order first
+ * met, marking each in \a local (kNoEdge elsewhere; the caller clears the marks);
+ * returns the number of sides. */
+std::uint32_t
+collectUpperEnds(const TriangleTable& table,
+                 std::uint32_t a,
+                 std::vector<std::uint32_t>& local,
+                 std::vector<std::uint32_t>& uppers)
+{
+  uppers.clear();
+  std::uint32_t sides = 0;
+  forUpperSides(table, a, [&](std::uint32_t b, std::uint32_t) {
+    ++sides;
+    if (local[b] == kNoEdge) {
+      local[b] = 0;
+      uppers.push_back(b);
+    }
+  });
+  return sides;
+}
+
+/** The edge lists from the vertex lists: the edges (a, b), a < b, numbered by a, then
+ * by b; each edge's triangles in ascending order (a's list is ascending). Each vertex's
+ * edges are found on its own (its distinct upper neighbours, through a per-thread map
+ * from vertex to local edge), first to count, then to fill: no array of all sides and
+ * no sort of it (at 1M points that array was 300 MB and its sort a second). */
+void
+buildEdgeLists(TriangleTable& table, unsigned int threads)
+{
+  const std::uint32_t n = table.vertex_count;
+  const std::size_t triangle_count = table.triangleCount();
+  // Per vertex: its edge and side counts, then (after the sums) its first edge and the
+  // first slot of its edges' triangles (every side is on one edge, that of its lower end).
+  LargeArray<std::uint32_t> first_edge(std::size_t(n) + 1, 0);
+  LargeArray<std::uint32_t> first_side(std::size_t(n) + 1, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint32_t> local(n, kNoEdge);
+    std::vector<std::uint32_t> uppers;
+#pragma omp for schedule(dynamic, 1024)
+    for (std::int64_t vertex = 0; vertex < static_cast<std::int64_t>(n); ++vertex) {
+      const auto a = static_cast<std::uint32_t>(vertex);
+      const std::uint32_t sides = collectUpperEnds(table, a, local, uppers);
+      for (const std::uint32_t b : uppers)
+        local[b] = kNoEdge;
+      first_edge[a + 1] = static_cast<std::uint32_t>(uppers.size());
+      first_side[a + 1] = sides;
+    }
+  }
+  std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
+  std::partial_sum(first_side.begin(), first_side.end(), first_side.begin());
+  const std::size_t edge_count = first_edge[n];
+  table.edge_vertices.resize(2 * edge_count);
+  table.edge_offsets.resize(edge_count + 1);
+  table.triangle_edges.resize(3 * triangle_count);
+  table.edge_triangles.resize(3 * triangle_count);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint32_t> local(n, kNoEdge);
+    std::vector<std::uint32_t> uppers, fill;
+#pragma omp for schedule(dynamic, 1024)
+    for (std::int64_t vertex = 0; vertex < static_cast<std::int64_t>(n); ++vertex) {
+      const auto a = static_cast<std::uint32_t>(vertex);
+      collectUpperEnds(table, a, local, uppers);
+      std::sort(uppers.begin(), uppers.end());
+      fill.assign(uppers.size(), 0);
+      for (std::size_t i = 0; i < uppers.size(); ++i)
+        local[uppers[i]] = static_cast<std::uint32_t>(i);
+      forUpperSides(table, a, [&](std::uint32_t b, std::uint32_t) { ++fill[local[b]]; });
+      std::uint32_t position = first_side[a];
+      const std::uint32_t edge0 = first_edge[a];
+      for (std::size_t i = 0; i < uppers.size(); ++i) {
+        const std::uint32_t count = fill[i];
+        table.edge_offsets[edge0 + i] = position;
+        table.edge_vertices[2 * (edge0 + i)] = a;
+        table.edge_vertices[2 * (edge0 + i) + 1] = uppers[i];
+        fill[i] = position;
+        position += count;
+      }
+      forUpperSides(table, a, [&](std::uint32_t b, std::uint32_t side) {
+        const std::uint32_t i = local[b];
+        table.triangle_edges[side] = edge0 + i;
+        table.edge_triangles[fill[i]++] = side / 3;
+      });
+      for (const std::uint32_t b : uppers)
+        local[b] = kNoEdge;
+    }
+  }
+  table.edge_offsets[edge_count] = first_side[n];
+}
+
+} // namespace
+
 void
 buildTriangleTable(DelaunayFaces& faces,
                    const std::vector<double>& xyz,
@@ -142,59 +257,7 @@ buildTriangleTable(DelaunayFaces& faces,
       }
   }
 
-  // Edges: each side (a, b) with a < b is bucketed at a; sorting a bucket by
-  // (b, triangle) groups the triangles of one edge, in ascending triangle order.
-  // 8 bytes: this array (3 per triangle) is the largest of the whole reconstruction's
-  // peak, which is here.
-  struct Side {
-    std::uint32_t upper;
-    std::uint32_t triangle_side; // 3 t + side, side 0, 1, 2 as in triangle_edges
-  };
-  std::vector<std::uint32_t> side_start(n + 1, 0);
-  for (std::size_t t = 0; t < triangle_count; ++t) {
-    side_start[table.corners[3 * t] + 1] += 2;
-    side_start[table.corners[3 * t + 1] + 1] += 1;
-  }
-  std::partial_sum(side_start.begin(), side_start.end(), side_start.begin());
-  LargeArray<Side> sides(3 * triangle_count);
-  {
-    std::vector<std::uint32_t> fill(side_start.begin(), side_start.end() - 1);
-    for (std::size_t t = 0; t < triangle_count; ++t) {
-      const std::uint32_t* c = &table.corners[3 * t];
-      const auto tt = static_cast<std::uint32_t>(t);
-      sides[fill[c[0]]++] = Side{c[1], 3 * tt};
-      sides[fill[c[0]]++] = Side{c[2], 3 * tt + 1};
-      sides[fill[c[1]]++] = Side{c[2], 3 * tt + 2};
-    }
-  }
-  table.triangle_edges.resize(3 * triangle_count);
-  table.edge_triangles.resize(3 * triangle_count);
-  table.edge_offsets.clear();
-  table.edge_vertices.clear();
-  std::uint32_t position = 0;
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-  for (std::int64_t a = 0; a < static_cast<std::int64_t>(n); ++a)
-    std::sort(sides.begin() + side_start[a],
-              sides.begin() + side_start[a + 1],
-              [](const Side& x, const Side& y) {
-                return x.upper != y.upper ? x.upper < y.upper
-                                          : x.triangle_side < y.triangle_side;
-              });
-  for (std::uint32_t a = 0; a < n; ++a) {
-    const auto begin = sides.begin() + side_start[a];
-    const auto end = sides.begin() + side_start[a + 1];
-    for (auto side = begin; side != end; ++side) {
-      if (side == begin || side->upper != (side - 1)->upper) {
-        table.edge_offsets.push_back(position);
-        table.edge_vertices.push_back(a);
-        table.edge_vertices.push_back(side->upper);
-      }
-      const auto edge = static_cast<std::uint32_t>(table.edge_offsets.size() - 1);
-      table.triangle_edges[side->triangle_side] = edge;
-      table.edge_triangles[position++] = side->triangle_side / 3;
-    }
-  }
-  table.edge_offsets.push_back(position);
+  buildEdgeLists(table, threads);
 }
 
 void

@@ -146,6 +146,47 @@ TEST(TriangleTable, CanonicalAndConsistent)
   }
 }
 
+TEST(TriangleTable, EdgesAreNumberedByTheirEndsAndTheSameForAnyThreadCount)
+{
+  const std::vector<double> xyz = randomPoints(3000, 11);
+  pcl_ufm::TriangleTable tables[3];
+  const unsigned int threads[3] = {1, 2, 3};
+  for (int i = 0; i < 3; ++i) {
+    pcl_ufm::DelaunayFaces faces;
+    std::string error;
+    ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error));
+    pcl_ufm::buildTriangleTable(faces, xyz, tables[i], threads[i]);
+  }
+  const pcl_ufm::TriangleTable& table = tables[0];
+  const std::size_t edges = table.edgeCount();
+  ASSERT_GT(edges, 0u);
+  // Edges (a, b), a < b, in strictly increasing order: each one once.
+  for (std::size_t e = 0; e < edges; ++e) {
+    EXPECT_LT(table.edge_vertices[2 * e], table.edge_vertices[2 * e + 1]);
+    if (e > 0)
+      EXPECT_TRUE(std::lexicographical_compare(&table.edge_vertices[2 * e - 2],
+                                               &table.edge_vertices[2 * e],
+                                               &table.edge_vertices[2 * e],
+                                               &table.edge_vertices[2 * e + 2]));
+    EXPECT_LT(table.edge_offsets[e], table.edge_offsets[e + 1]);
+  }
+  // Every side is on exactly one edge.
+  EXPECT_EQ(table.edge_offsets[edges], 3 * table.triangleCount());
+  std::vector<std::uint32_t> seen(table.triangleCount(), 0);
+  for (std::size_t e = 0; e < edges; ++e)
+    for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
+      ++seen[table.edge_triangles[i]];
+  for (const std::uint32_t count : seen)
+    EXPECT_EQ(count, 3u);
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_EQ(tables[i].edge_vertices, table.edge_vertices);
+    EXPECT_EQ(tables[i].edge_offsets, table.edge_offsets);
+    EXPECT_EQ(tables[i].edge_triangles, table.edge_triangles);
+    EXPECT_EQ(tables[i].triangle_edges, table.triangle_edges);
+    EXPECT_EQ(tables[i].vertex_triangles, table.vertex_triangles);
+  }
+}
+
 TEST(TriangleTable, CircumcircleDiameter)
 {
   // Right triangle: the hypotenuse is a diameter.
