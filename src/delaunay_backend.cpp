@@ -110,7 +110,9 @@ insertInParallel(const std::vector<double>& xyz,
 #endif
 
 /** The dimension of \a triangulation and, when it is 3, each finite face once with the
- * vertices opposite it in its two cells, into \a faces. */
+ * vertices opposite it in its two cells, into \a faces. A walk over the cells, each face
+ * taken from the cell of lower address as CGAL's face iterator does (the order of the
+ * faces does not matter: the triangle table puts them in a canonical one). */
 template <typename Triangulation>
 void
 extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
@@ -118,28 +120,39 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
   faces.dimension = triangulation.dimension();
   if (faces.dimension < 3)
     return;
-  const std::size_t facet_count = triangulation.number_of_finite_facets();
-  faces.corners.reserve(3 * facet_count);
+  // Every cell has four faces, every face two cells: at most twice as many finite faces
+  // as cells (number_of_finite_facets() would walk them all; pages reserved and never
+  // written are never faulted in).
+  const std::size_t facet_count = 2 * triangulation.tds().number_of_cells();
+  LargeArray<std::uint32_t>& corners = faces.corners;
   LargeArray<std::uint32_t>& opposite = faces.opposite;
+  corners.reserve(3 * facet_count);
   opposite.reserve(2 * facet_count);
-  using VertexHandle = typename Triangulation::Vertex_handle;
-  const auto vertexIndex = [&triangulation](VertexHandle vertex) {
-    return triangulation.is_infinite(vertex) ? kNoOppositeVertex : vertex->info();
+  const auto infinite = triangulation.infinite_vertex();
+  const auto vertexIndex = [&infinite](const auto& vertex) {
+    return vertex == infinite ? kNoOppositeVertex : vertex->info();
   };
-  for (auto facet = triangulation.finite_facets_begin();
-       facet != triangulation.finite_facets_end();
-       ++facet) {
-    const auto cell = facet->first;
-    const int facing = facet->second;
-    std::uint32_t corner[3];
-    for (int k = 0; k < 3; ++k)
-      corner[k] = cell->vertex(Triangulation::vertex_triple_index(facing, k))->info();
-    std::sort(corner, corner + 3);
-    faces.corners.insert(faces.corners.end(), corner, corner + 3);
-    const auto neighbour = cell->neighbor(facing);
-    opposite.push_back(vertexIndex(cell->vertex(facing)));
-    opposite.push_back(
-        vertexIndex(neighbour->vertex(triangulation.mirror_index(cell, facing))));
+  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end();
+       ++cell) {
+    const auto handle = static_cast<typename Triangulation::Cell_handle>(cell);
+    int infinite_at = -1;
+    for (int k = 0; k < 4; ++k)
+      if (handle->vertex(k) == infinite)
+        infinite_at = k;
+    for (int facing = 0; facing < 4; ++facing) {
+      const auto neighbour = handle->neighbor(facing);
+      // Once per face; a face of an infinite cell is finite only opposite the
+      // infinite vertex.
+      if (!(handle < neighbour) || (infinite_at >= 0 && infinite_at != facing))
+        continue;
+      std::uint32_t corner[3];
+      for (int k = 0; k < 3; ++k)
+        corner[k] = handle->vertex(Triangulation::vertex_triple_index(facing, k))->info();
+      std::sort(corner, corner + 3);
+      corners.insert(corners.end(), corner, corner + 3);
+      opposite.push_back(vertexIndex(handle->vertex(facing)));
+      opposite.push_back(vertexIndex(neighbour->vertex(neighbour->index(handle))));
+    }
   }
 }
 
