@@ -804,7 +804,8 @@ class HoleCloser {
              std::vector<std::uint8_t>& in_mesh,
              const ClosingLimits& limits,
              ClosingReport& report,
-             const StageProgress& progress)
+             const StageProgress& progress,
+             unsigned int threads)
   : table_(table)
   , in_mesh_(in_mesh)
   , limits_(limits)
@@ -814,6 +815,7 @@ class HoleCloser {
   , bad_(table.vertex_count, 0)
   , mark_(table.vertex_count, 0)
   , indices_(indices)
+  , threads_(threads)
   {}
 
   void
@@ -825,7 +827,7 @@ class HoleCloser {
     // triangles are free to go in the region that takes them.
     std::size_t bad_before = 0;
     {
-      SurfacePoints surface = surfacePoints(table_, in_mesh_);
+      SurfacePoints surface = surfacePoints(table_, in_mesh_, threads_);
       report_.small_component_points = surface.small_count;
       for (std::uint32_t v = 0; v < n; ++v) {
         bad_[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
@@ -837,7 +839,7 @@ class HoleCloser {
       closeClusters();
       // Only the points of regions change, and solved regions are closed: what stays
       // open is among the points still marked.
-      const SurfacePoints surface = surfacePoints(table_, in_mesh_);
+      const SurfacePoints surface = surfacePoints(table_, in_mesh_, threads_);
       for (std::uint32_t v = 0; v < n; ++v)
         report_.unclosed_points += bad_[v] && !surface.closed[v] ? 1 : 0;
       report_.small_component_points_left = surface.small_count;
@@ -1091,6 +1093,7 @@ class HoleCloser {
   std::vector<std::uint32_t> sources_; ///< scratch of appendDelaunayNeighbours
   const MatchingIndices& indices_;
   float typical_size_ = -1.0f; ///< median size of the matched triangles; -1: not yet
+  unsigned int threads_;
 };
 
 } // namespace
@@ -1100,10 +1103,11 @@ closeHoles(const TriangleTable& table,
            const MatchingIndices& indices,
            std::vector<std::uint8_t>& in_mesh,
            const ClosingLimits& limits,
-           const StageProgress& progress)
+           const StageProgress& progress,
+           unsigned int threads)
 {
   ClosingReport report;
-  HoleCloser(table, indices, in_mesh, limits, report, progress).run();
+  HoleCloser(table, indices, in_mesh, limits, report, progress, threads).run();
   return report;
 }
 

@@ -65,12 +65,15 @@ struct ClosingLimits {
  *
  * \param in_mesh per triangle, 1 when in the mesh; updated
  * \param progress told the fraction of points scanned for clusters; when it answers
- *                 false, closing stops (the mesh is then left partly closed) */
+ *                 false, closing stops (the mesh is then left partly closed)
+ * \param threads  for the whole-mesh checks of the points before and after; the
+ *                 result does not depend on it */
 ClosingReport
 closeHoles(const TriangleTable& table,
            const MatchingIndices& indices,
            std::vector<std::uint8_t>& in_mesh,
            const ClosingLimits& limits = ClosingLimits(),
-           const StageProgress& progress = {});
+           const StageProgress& progress = {},
+           unsigned int threads = 1);
 
 } // namespace pcl_ufm

@@ -316,7 +316,7 @@ runPipeline(const PointView& points,
   // watertight mesh with them is still not one surface through the cloud.
   // Judged on the final mesh, so that seam cuts and the closing's removals count: the
   // open points are the unclosed ones.
-  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
   statistics.small_component_points = surface.small_count;
   statistics.point_status.assign(points.count, PointStatus::not_used);
   for (std::uint32_t v = 0; v < table.vertex_count; ++v) {

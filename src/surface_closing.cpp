@@ -13,9 +13,11 @@ namespace {
 
 /** Points that are not one closed fan or lie on a small piece. */
 std::size_t
-openOrSmallPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+openOrSmallPoints(const TriangleTable& table,
+                  const std::vector<std::uint8_t>& in_mesh,
+                  unsigned int threads)
 {
-  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
   std::size_t count = surface.small_count;
   for (const std::uint8_t closed : surface.closed)
     count += closed ? 0 : 1;
@@ -44,7 +46,8 @@ closeSurface(const TriangleTable& table,
                                      kVolumetricRegionPoints,
                                      kVolumetricBatchPoints,
                                      threads);
-  closing = closeHoles(table, indices, in_mesh, ClosingLimits(), progress.stage(Stage::closing));
+  closing = closeHoles(
+      table, indices, in_mesh, ClosingLimits(), progress.stage(Stage::closing), threads);
   if (progress.cancelled()) {
     report.cancelled = true;
     return report;
@@ -59,9 +62,13 @@ closeSurface(const TriangleTable& table,
         closeLargeRegionsByVolume(
             table, xyz, indices, in_mesh, outward, 1, kVolumetricBatchPoints, threads);
     const ClosingReport second =
-        closeHoles(table, indices, in_mesh, ClosingLimits(), [&progress](double) {
-          return progress.report(Stage::closing, 1.0);
-        });
+        closeHoles(
+            table,
+            indices,
+            in_mesh,
+            ClosingLimits(),
+            [&progress](double) { return progress.report(Stage::closing, 1.0); },
+            threads);
     report.volumetric_retry_regions += again.regions;
     volume.points += again.points;
     volume.batches += again.batches;
@@ -107,7 +114,7 @@ closeSurface(const TriangleTable& table,
   // moves of faces.
   const auto repair = [&]() {
     // A loop point the capping leaves as two fans was open before: one list for both.
-    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh);
+    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh, threads);
     report.capped = capSmallHoles(table, open, in_mesh, outward);
     report.unpinched = unpinchPoints(table, open, in_mesh, outward);
   };
@@ -123,7 +130,7 @@ closeSurface(const TriangleTable& table,
     in_mesh = std::move(snapshot.in_mesh);
     outward = std::move(snapshot.outward);
   };
-  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh) : 0;
+  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh, threads) : 0;
   // The repairs are local and cheap, a round through the volume is neither (on the noisy
   // Igea 1M, 2 s for nothing): where the repairs alone close everything, no round is
   // tried. Where they do not, the rounds go first, on the mesh as it was, and the
@@ -133,7 +140,7 @@ closeSurface(const TriangleTable& table,
   if (left > 0) {
     Snapshot before = take();
     repair();
-    if (openOrSmallPoints(table, in_mesh) == 0) {
+    if (openOrSmallPoints(table, in_mesh, threads) == 0) {
       left = 0;
     }
     else {
@@ -158,7 +165,7 @@ closeSurface(const TriangleTable& table,
       return report;
     }
     settle();
-    const std::size_t now = openOrSmallPoints(table, in_mesh);
+    const std::size_t now = openOrSmallPoints(table, in_mesh, threads);
     bool reached_far = false;
     for (std::size_t t = 0; t < in_mesh.size() && !reached_far; ++t)
       reached_far = in_mesh[t] && !before.in_mesh[t] &&

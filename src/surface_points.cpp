@@ -27,14 +27,15 @@ collectLink(const TriangleTable& table,
 }
 
 /** Points whose component (by the first mesh triangle at each point, kNone for none)
- * holds fewer than 1 / kSmallComponentRatio of the largest one's points. */
+ * holds fewer than 1 / kSmallComponentRatio of the largest one's points; the triangles
+ * are numbered among the mesh's, 0..mesh_count-1. */
 std::vector<std::uint32_t>
 smallOnes(DisjointSets& components,
           const LargeArray<std::uint32_t>& first_triangle,
-          std::size_t triangle_count)
+          std::size_t mesh_count)
 {
   const auto n = static_cast<std::uint32_t>(first_triangle.size());
-  LargeArray<std::uint32_t> points_in(triangle_count, 0);
+  LargeArray<std::uint32_t> points_in(mesh_count, 0);
   LargeArray<std::uint32_t> component_of_point(n, kNone);
   std::uint32_t largest = 0;
   for (std::uint32_t v = 0; v < n; ++v)
@@ -49,6 +50,9 @@ smallOnes(DisjointSets& components,
       small.push_back(v);
   return small;
 }
+
+/** Points handled by one thread at a time in surfacePoints. */
+constexpr std::int64_t kPointsPerBlock = 4096;
 
 } // namespace
 
@@ -104,7 +108,9 @@ isClosedDisc(const TriangleTable& table,
 }
 
 SurfacePoints
-surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+surfacePoints(const TriangleTable& table,
+              const std::vector<std::uint8_t>& in_mesh,
+              unsigned int threads)
 {
   const std::uint32_t n = table.vertex_count;
   const std::size_t triangle_count = table.triangleCount();
@@ -114,53 +120,83 @@ surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_me
   // The mesh triangles at each point, ascending (as in the point's Delaunay list), from
   // one pass over the triangles: reading in_mesh through every point's Delaunay list
   // instead misses the cache at nearly every one of the dozens of triangles per point.
+  // They are numbered among the mesh's own (in the order of the table), so that the
+  // components below need arrays of the mesh's size, not the table's (6 times larger).
   // Huge-page arrays: this runs a dozen times in a closing, each time on fresh memory.
   LargeArray<std::uint32_t> offsets(std::size_t(n) + 1, 0);
+  std::uint32_t mesh_count = 0;
   for (std::size_t t = 0; t < triangle_count; ++t)
-    if (in_mesh[t])
+    if (in_mesh[t]) {
+      ++mesh_count;
       for (int k = 0; k < 3; ++k)
         ++offsets[table.corners[3 * t + k] + 1];
+    }
   for (std::uint32_t v = 0; v < n; ++v)
     offsets[v + 1] += offsets[v];
-  LargeArray<std::uint32_t> at(offsets[n]);
+  LargeArray<std::uint32_t> at(offsets[n]);          // mesh numbers
+  LargeArray<std::uint32_t> mesh_triangles(mesh_count); // mesh number -> triangle
   {
     LargeArray<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    std::uint32_t m = 0;
     for (std::size_t t = 0; t < triangle_count; ++t)
-      if (in_mesh[t])
+      if (in_mesh[t]) {
+        mesh_triangles[m] = static_cast<std::uint32_t>(t);
         for (int k = 0; k < 3; ++k)
-          at[fill[table.corners[3 * t + k]]++] = static_cast<std::uint32_t>(t);
-  }
-  // Components of mesh triangles joined across edges: at each point v, the triangles
-  // on an edge (v, w) with w > v are joined, so that each edge is seen once.
-  DisjointSets components(triangle_count);
-  LargeArray<std::uint32_t> first_triangle(n, kNone);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-  std::vector<std::uint32_t> ends;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    const std::uint32_t* triangles = &at[offsets[v]];
-    const std::uint32_t count = offsets[v + 1] - offsets[v];
-    if (count == 0)
-      continue;
-    link.clear();
-    for (std::uint32_t i = 0; i < count; ++i) {
-      std::uint32_t a, b;
-      table.otherCorners(triangles[i], v, a, b);
-      link.emplace_back(a, b);
-    }
-    first_triangle[v] = triangles[0];
-    result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
-    for (std::size_t i = 1; i < link.size(); ++i)
-      for (const std::uint32_t w : {link[i].first, link[i].second}) {
-        if (w < v)
-          continue;
-        for (std::size_t j = 0; j < i; ++j)
-          if (link[j].first == w || link[j].second == w) {
-            components.join(triangles[i], triangles[j]);
-            break;
-          }
+          at[fill[table.corners[3 * t + k]]++] = m;
+        ++m;
       }
   }
-  for (const std::uint32_t v : smallOnes(components, first_triangle, triangle_count)) {
+  // Per point, on the threads: whether its link is one cycle, and the pairs of its
+  // triangles to join (those on an edge (v, w) with w > v, so that each edge is seen
+  // once); the joins then in the order of the points, on one thread.
+  const auto blocks = static_cast<std::int64_t>((n + kPointsPerBlock - 1) / kPointsPerBlock);
+  std::vector<std::vector<std::uint32_t>> joins(static_cast<std::size_t>(blocks));
+  LargeArray<std::uint32_t> first_triangle(n, kNone);
+#pragma omp parallel num_threads(threads == 0 ? 1 : static_cast<int>(threads))
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+    std::vector<std::uint32_t> ends;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t block = 0; block < blocks; ++block) {
+      std::vector<std::uint32_t>& pairs = joins[static_cast<std::size_t>(block)];
+      const auto begin = static_cast<std::uint32_t>(block * kPointsPerBlock);
+      const auto end = static_cast<std::uint32_t>(
+          std::min<std::int64_t>(n, (block + 1) * kPointsPerBlock));
+      for (std::uint32_t v = begin; v < end; ++v) {
+        const std::uint32_t* triangles = &at[offsets[v]];
+        const std::uint32_t count = offsets[v + 1] - offsets[v];
+        if (count == 0)
+          continue;
+        link.clear();
+        for (std::uint32_t i = 0; i < count; ++i) {
+          std::uint32_t a, b;
+          table.otherCorners(mesh_triangles[triangles[i]], v, a, b);
+          link.emplace_back(a, b);
+        }
+        first_triangle[v] = triangles[0];
+        result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
+        for (std::size_t i = 1; i < link.size(); ++i)
+          for (const std::uint32_t w : {link[i].first, link[i].second}) {
+            if (w < v)
+              continue;
+            for (std::size_t j = 0; j < i; ++j)
+              if (link[j].first == w || link[j].second == w) {
+                pairs.push_back(triangles[i]);
+                pairs.push_back(triangles[j]);
+                break;
+              }
+          }
+      }
+    }
+  }
+  // Components of mesh triangles joined across edges.
+  DisjointSets components(mesh_count);
+  for (std::vector<std::uint32_t>& pairs : joins) {
+    for (std::size_t i = 0; i < pairs.size(); i += 2)
+      components.join(pairs[i], pairs[i + 1]);
+    std::vector<std::uint32_t>().swap(pairs);
+  }
+  for (const std::uint32_t v : smallOnes(components, first_triangle, mesh_count)) {
     result.small[v] = 1;
     ++result.small_count;
   }
@@ -183,9 +219,11 @@ sortedLinkEnds(const TriangleTable& table,
 }
 
 std::vector<std::uint32_t>
-unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
+unclosedPoints(const TriangleTable& table,
+               const std::vector<std::uint8_t>& in_mesh,
+               unsigned int threads)
 {
-  const SurfacePoints surface = surfacePoints(table, in_mesh);
+  const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
   std::vector<std::uint32_t> unclosed;
   for (std::uint32_t v = 0; v < table.vertex_count; ++v)
     if (!surface.closed[v])

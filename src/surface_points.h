@@ -42,11 +42,16 @@ struct SurfacePoints {
   std::size_t small_count = 0;
 };
 
+/** The result does not depend on \a threads (the points' fans are checked on them). */
 SurfacePoints
-surfacePoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+surfacePoints(const TriangleTable& table,
+              const std::vector<std::uint8_t>& in_mesh,
+              unsigned int threads = 1);
 
 /** The points that are not one closed fan (surfacePoints' closed), ascending. */
 std::vector<std::uint32_t>
-unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
+unclosedPoints(const TriangleTable& table,
+               const std::vector<std::uint8_t>& in_mesh,
+               unsigned int threads = 1);
 
 } // namespace pcl_ufm

@@ -515,7 +515,7 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   // Open points, and their clusters (joined by Delaunay edges) that are large.
   std::vector<std::uint8_t> open(n, 0);
   {
-    const SurfacePoints surface = surfacePoints(table, in_mesh);
+    const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
     for (std::uint32_t v = 0; v < n; ++v)
       open[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
   }
