@@ -11,17 +11,23 @@ namespace pcl_ufm {
 
 namespace {
 
-/** Points that are not one closed fan or lie on a small piece. */
-std::size_t
-openOrSmallPoints(const TriangleTable& table,
-                  const std::vector<std::uint8_t>& in_mesh,
-                  unsigned int threads)
+/** The points that are not one closed fan (ascending), and how many points are that or
+ * lie on a small piece. */
+struct OpenPoints {
+  std::vector<std::uint32_t> unclosed;
+  std::size_t open_or_small = 0;
+};
+
+OpenPoints
+openPoints(const TriangleTable& table,
+           const std::vector<std::uint8_t>& in_mesh,
+           unsigned int threads)
 {
   const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
-  std::size_t count = surface.small_count;
-  for (const std::uint8_t closed : surface.closed)
-    count += closed ? 0 : 1;
-  return count;
+  OpenPoints open;
+  open.unclosed = unclosedPoints(surface);
+  open.open_or_small = open.unclosed.size() + surface.small_count;
+  return open;
 }
 
 } // namespace
@@ -111,10 +117,9 @@ closeSurface(const TriangleTable& table,
   // What is still open: holes whose loop a point on no triangle, or a cap of Delaunay
   // triangles, closes (a point of the loop may then be two closed fans); then pinched
   // points (two sheets touching where no round found a manifold fill), made one fan by
-  // moves of faces.
-  const auto repair = [&]() {
-    // A loop point the capping leaves as two fans was open before: one list for both.
-    const std::vector<std::uint32_t> open = unclosedPoints(table, in_mesh, threads);
+  // moves of faces. A loop point the capping leaves as two fans was open before: one
+  // list of open points for both.
+  const auto repair = [&](const std::vector<std::uint32_t>& open) {
     report.capped = capSmallHoles(table, open, in_mesh, outward);
     report.unpinched = unpinchPoints(table, open, in_mesh, outward);
   };
@@ -130,7 +135,8 @@ closeSurface(const TriangleTable& table,
     in_mesh = std::move(snapshot.in_mesh);
     outward = std::move(snapshot.outward);
   };
-  std::size_t left = troubled ? openOrSmallPoints(table, in_mesh, threads) : 0;
+  const OpenPoints open = troubled ? openPoints(table, in_mesh, threads) : OpenPoints();
+  std::size_t left = open.open_or_small;
   // The repairs are local and cheap, a round through the volume is neither (on the noisy
   // Igea 1M, 2 s for nothing): where the repairs alone close everything, no round is
   // tried. Where they do not, the rounds go first, on the mesh as it was, and the
@@ -139,8 +145,8 @@ closeSurface(const TriangleTable& table,
   bool have_repaired = false;
   if (left > 0) {
     Snapshot before = take();
-    repair();
-    if (openOrSmallPoints(table, in_mesh, threads) == 0) {
+    repair(open.unclosed);
+    if (openPoints(table, in_mesh, threads).open_or_small == 0) {
       left = 0;
     }
     else {
@@ -165,7 +171,7 @@ closeSurface(const TriangleTable& table,
       return report;
     }
     settle();
-    const std::size_t now = openOrSmallPoints(table, in_mesh, threads);
+    const std::size_t now = openPoints(table, in_mesh, threads).open_or_small;
     bool reached_far = false;
     for (std::size_t t = 0; t < in_mesh.size() && !reached_far; ++t)
       reached_far = in_mesh[t] && !before.in_mesh[t] &&
@@ -182,7 +188,7 @@ closeSurface(const TriangleTable& table,
   if (left > 0 && have_repaired && report.extra_rounds == 0)
     restore(repaired);
   else if (left > 0)
-    repair();
+    repair(openPoints(table, in_mesh, threads).unclosed);
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.
   const std::size_t added = volume.added_triangles + closing.added_triangles +

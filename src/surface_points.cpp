@@ -2,6 +2,7 @@
 #include "surface_points.h"
 
 #include "disjoint_sets.h"
+#include "ordered_blocks.h"
 
 #include <algorithm>
 #include <numeric>
@@ -51,8 +52,42 @@ smallOnes(DisjointSets& components,
   return small;
 }
 
-/** Points handled by one thread at a time in surfacePoints. */
-constexpr std::int64_t kPointsPerBlock = 4096;
+/** Points checked with one set of scratch in surfacePoints. */
+constexpr std::size_t kPointsPerChunk = 4096;
+
+/** For point \a v with the mesh triangles \a triangles (mesh numbers, ascending;
+ * \a mesh_triangles maps them to the table's): whether its link is one cycle; appends
+ * to \a pairs the pairs of its triangles on an edge (v, w) with w > v (each edge once),
+ * to be joined. \a link and \a ends are scratch. */
+bool
+checkPointFan(const TriangleTable& table,
+              const LargeArray<std::uint32_t>& mesh_triangles,
+              std::uint32_t v,
+              const std::uint32_t* triangles,
+              std::uint32_t count,
+              std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+              std::vector<std::uint32_t>& ends,
+              std::vector<std::uint32_t>& pairs)
+{
+  link.clear();
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::uint32_t a, b;
+    table.otherCorners(mesh_triangles[triangles[i]], v, a, b);
+    link.emplace_back(a, b);
+  }
+  for (std::size_t i = 1; i < link.size(); ++i)
+    for (const std::uint32_t w : {link[i].first, link[i].second}) {
+      if (w < v)
+        continue;
+      for (std::size_t j = 0; j < i; ++j)
+        if (link[j].first == w || link[j].second == w) {
+          pairs.push_back(triangles[i]);
+          pairs.push_back(triangles[j]);
+          break;
+        }
+    }
+  return isOneCycle(link, ends);
+}
 
 } // namespace
 
@@ -147,48 +182,28 @@ surfacePoints(const TriangleTable& table,
       }
   }
   // Per point, on the threads: whether its link is one cycle, and the pairs of its
-  // triangles to join (those on an edge (v, w) with w > v, so that each edge is seen
-  // once); the joins then in the order of the points, on one thread.
-  const auto blocks = static_cast<std::int64_t>((n + kPointsPerBlock - 1) / kPointsPerBlock);
-  std::vector<std::vector<std::uint32_t>> joins(static_cast<std::size_t>(blocks));
+  // triangles to join; the joins then in the order of the points, on one thread.
   LargeArray<std::uint32_t> first_triangle(n, kNone);
-#pragma omp parallel num_threads(threads == 0 ? 1 : static_cast<int>(threads))
-  {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-    std::vector<std::uint32_t> ends;
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      std::vector<std::uint32_t>& pairs = joins[static_cast<std::size_t>(block)];
-      const auto begin = static_cast<std::uint32_t>(block * kPointsPerBlock);
-      const auto end = static_cast<std::uint32_t>(
-          std::min<std::int64_t>(n, (block + 1) * kPointsPerBlock));
-      for (std::uint32_t v = begin; v < end; ++v) {
-        const std::uint32_t* triangles = &at[offsets[v]];
-        const std::uint32_t count = offsets[v + 1] - offsets[v];
-        if (count == 0)
-          continue;
-        link.clear();
-        for (std::uint32_t i = 0; i < count; ++i) {
-          std::uint32_t a, b;
-          table.otherCorners(mesh_triangles[triangles[i]], v, a, b);
-          link.emplace_back(a, b);
+  const std::size_t chunks = (std::size_t(n) + kPointsPerChunk - 1) / kPointsPerChunk;
+  std::vector<std::vector<std::uint32_t>> joins = collectInOrderedBlocks(
+      chunks,
+      std::max(1u, threads),
+      [&](std::size_t chunk, std::vector<std::uint32_t>& pairs) {
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+        std::vector<std::uint32_t> ends;
+        const auto end =
+            static_cast<std::uint32_t>(std::min<std::size_t>(n, (chunk + 1) * kPointsPerChunk));
+        for (auto v = static_cast<std::uint32_t>(chunk * kPointsPerChunk); v < end; ++v) {
+          const std::uint32_t count = offsets[v + 1] - offsets[v];
+          if (count == 0)
+            continue;
+          first_triangle[v] = at[offsets[v]];
+          result.closed[v] = checkPointFan(
+                                 table, mesh_triangles, v, &at[offsets[v]], count, link, ends, pairs)
+                                 ? 1
+                                 : 0;
         }
-        first_triangle[v] = triangles[0];
-        result.closed[v] = isOneCycle(link, ends) ? 1 : 0;
-        for (std::size_t i = 1; i < link.size(); ++i)
-          for (const std::uint32_t w : {link[i].first, link[i].second}) {
-            if (w < v)
-              continue;
-            for (std::size_t j = 0; j < i; ++j)
-              if (link[j].first == w || link[j].second == w) {
-                pairs.push_back(triangles[i]);
-                pairs.push_back(triangles[j]);
-                break;
-              }
-          }
-      }
-    }
-  }
+      });
   // Components of mesh triangles joined across edges.
   DisjointSets components(mesh_count);
   for (std::vector<std::uint32_t>& pairs : joins) {
@@ -223,9 +238,14 @@ unclosedPoints(const TriangleTable& table,
                const std::vector<std::uint8_t>& in_mesh,
                unsigned int threads)
 {
-  const SurfacePoints surface = surfacePoints(table, in_mesh, threads);
+  return unclosedPoints(surfacePoints(table, in_mesh, threads));
+}
+
+std::vector<std::uint32_t>
+unclosedPoints(const SurfacePoints& surface)
+{
   std::vector<std::uint32_t> unclosed;
-  for (std::uint32_t v = 0; v < table.vertex_count; ++v)
+  for (std::uint32_t v = 0; v < surface.closed.size(); ++v)
     if (!surface.closed[v])
       unclosed.push_back(v);
   return unclosed;

@@ -54,4 +54,8 @@ unclosedPoints(const TriangleTable& table,
                const std::vector<std::uint8_t>& in_mesh,
                unsigned int threads = 1);
 
+/** The same, from surfacePoints' result. */
+std::vector<std::uint32_t>
+unclosedPoints(const SurfacePoints& surface);
+
 } // namespace pcl_ufm
