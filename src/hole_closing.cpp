@@ -179,15 +179,29 @@ class RegionSolver {
     for (std::uint32_t i = 0; i < free_.size(); ++i)
       if (decision_[i] != excluded)
         solver.phase(indices_.absolute(free_[i]) == 3 ? variable(i) : -variable(i));
+    // A region that converges does so in few conflicts (on the shared scans and the
+    // noisy Igea samplings at most 3,260 clauses learnt over all its rounds, and at most
+    // 2e7 times its free triangles); one that does not goes on cutting, and a conflict
+    // costs more the larger the instance (on the raw bunny 362k, 100 rounds of 15,000
+    // free triangles took 20 s, for nothing). Its clauses learnt over all its rounds
+    // are bounded by a work budget over its size, so that it cannot take the time of
+    // the regions after it.
+    const std::size_t region_conflicts =
+        limits_.sat_region_work / std::max<std::size_t>(free_.size(), 1);
+    LearnedClauseCounter learned;
+    solver.connect_learner(&learned);
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
-      // Charged in full whatever the round used (CaDiCaL 1.5 does not tell): a bound
-      // that depends on nothing but the input keeps the result deterministic.
-      const std::size_t conflicts = std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      // The closing's budget is charged a round's full limit whatever it used: a bound
+      // that depends on nothing but the input keeps the result deterministic (so is
+      // the count of learned clauses, which bounds the region's own).
+      const std::size_t conflicts =
+          std::min({limits_.sat_conflicts, sat_conflicts_left_,
+                    region_conflicts - std::min(learned.count, region_conflicts)});
       if (sat_rounds_used_ >= limits_.sat_total_rounds || conflicts == 0)
         return false;
       solver.limit("conflicts", static_cast<int>(conflicts));
       ++sat_rounds_used_;
-      sat_conflicts_left_ -= conflicts;
+      sat_conflicts_left_ -= std::min(limits_.sat_conflicts, sat_conflicts_left_);
       if (solver.solve() != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)
@@ -290,6 +304,20 @@ class RegionSolver {
     }
     return cut;
   }
+
+  /** Counts the clauses the solver learns, about one per conflict. */
+  struct LearnedClauseCounter : CaDiCaL::Learner {
+    std::size_t count = 0;
+    bool
+    learning(int) override
+    {
+      ++count;
+      return false; // the count is all: no literals
+    }
+    void
+    learn(int) override
+    {}
+  };
 
   struct FanEdge {
     std::uint32_t a, b;

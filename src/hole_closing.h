@@ -42,6 +42,9 @@ struct ClosingLimits {
    * past region_triangles or search_nodes go to the SAT solver. */
   std::size_t sat_region_triangles = 20000;
   std::size_t sat_rounds = 100;          ///< solve, cut two-fan points, solve again
+  /** Clauses the solver learns (about one per conflict) over one instance's rounds,
+   * times its free triangles: a larger instance gets fewer conflicts. */
+  std::size_t sat_region_work = 100000000;
   std::size_t sat_total_rounds = 300;    ///< over the whole closing
   std::size_t sat_conflicts = 50000;     ///< solver conflicts per round
   /** Solver conflicts over the whole closing, so that its time is linear in the cloud

@@ -40,6 +40,10 @@ foreach(name ${PCL_UFM_TESTS})
     PCL_UFM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# The exact closing's SAT limits are tested where the library has the solver.
+if(CADICAL_INCLUDE_DIR AND CADICAL_LIBRARY)
+  target_compile_definitions(test_hole_closing PRIVATE PCL_UFM_HAVE_CADICAL)
+endif()
 
 # test_render decodes the renderer's PNG with zlib itself.
 find_package(ZLIB REQUIRED)

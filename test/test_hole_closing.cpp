@@ -108,6 +108,37 @@ TEST(HoleClosing, HolesAroundRemovedFansAreClosedWithDelaunayTriangles)
     EXPECT_TRUE(pcl_ufm::isClosedDisc(mesh.table, mesh.in_mesh, p)) << p;
 }
 
+#ifdef PCL_UFM_HAVE_CADICAL
+TEST(HoleClosing, SatSolverKeepsToTheRegionBudget)
+{
+  // A hole of two adjacent fans, every region sent to the SAT solver (no backtracking).
+  MatchedMesh mesh(34);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  const std::uint32_t v = 600;
+  mesh.removeTrianglesAt(v);
+  std::uint32_t a, b;
+  mesh.table.otherCorners(mesh.table.vertex_triangles[mesh.table.vertex_offsets[v]], v, a, b);
+  mesh.removeTrianglesAt(a);
+  const auto holed = mesh.in_mesh;
+  pcl_ufm::ClosingLimits limits;
+  limits.region_triangles = 0;
+
+  // With the default budgets the solver closes it.
+  auto report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, report.regions);
+  EXPECT_GE(report.regions, 1u);
+  EXPECT_TRUE(mesh.topology().watertight);
+
+  // No conflicts for a region of its own: no instance is solved, nothing changes.
+  mesh.in_mesh = holed;
+  limits.sat_region_work = 0;
+  report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, 0u);
+  EXPECT_EQ(report.unclosed_regions, report.regions);
+  EXPECT_EQ(mesh.in_mesh, holed);
+}
+#endif
+
 TEST(HoleClosing, TinyConvexCloudsAreClosed)
 {
   // Corners of an irregular box, of a perturbed octahedron, and a tetrahedron: too few
