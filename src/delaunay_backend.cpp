@@ -136,14 +136,12 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
        ++cell) {
     const auto handle = static_cast<typename Triangulation::Cell_handle>(cell);
     int infinite_at = -1;
-    for (int k = 0; k < 4; ++k)
-      if (handle->vertex(k) == infinite)
-        infinite_at = k;
+    const bool infinite_cell = handle->has_vertex(infinite, infinite_at);
     for (int facing = 0; facing < 4; ++facing) {
       const auto neighbour = handle->neighbor(facing);
       // Once per face; a face of an infinite cell is finite only opposite the
       // infinite vertex.
-      if (!(handle < neighbour) || (infinite_at >= 0 && infinite_at != facing))
+      if (!(handle < neighbour) || (infinite_cell && infinite_at != facing))
         continue;
       std::uint32_t corner[3];
       for (int k = 0; k < 3; ++k)

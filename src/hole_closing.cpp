@@ -191,17 +191,18 @@ class RegionSolver {
     LearnedClauseCounter learned;
     solver.connect_learner(&learned);
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
-      // The closing's budget is charged a round's full limit whatever it used: a bound
-      // that depends on nothing but the input keeps the result deterministic (so is
-      // the count of learned clauses, which bounds the region's own).
-      const std::size_t conflicts =
-          std::min({limits_.sat_conflicts, sat_conflicts_left_,
-                    region_conflicts - std::min(learned.count, region_conflicts)});
+      // The closing's budget is charged the round's full limit whatever it used, the
+      // region's the clauses learnt: both depend on nothing but the input, so the
+      // result stays deterministic.
+      const std::size_t round_limit = std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      const std::size_t region_left =
+          region_conflicts - std::min(learned.count, region_conflicts);
+      const std::size_t conflicts = std::min(round_limit, region_left);
       if (sat_rounds_used_ >= limits_.sat_total_rounds || conflicts == 0)
         return false;
       solver.limit("conflicts", static_cast<int>(conflicts));
       ++sat_rounds_used_;
-      sat_conflicts_left_ -= std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      sat_conflicts_left_ -= round_limit;
       if (solver.solve() != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)

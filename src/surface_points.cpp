@@ -234,11 +234,9 @@ sortedLinkEnds(const TriangleTable& table,
 }
 
 std::vector<std::uint32_t>
-unclosedPoints(const TriangleTable& table,
-               const std::vector<std::uint8_t>& in_mesh,
-               unsigned int threads)
+unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
 {
-  return unclosedPoints(surfacePoints(table, in_mesh, threads));
+  return unclosedPoints(surfacePoints(table, in_mesh));
 }
 
 std::vector<std::uint32_t>

@@ -50,9 +50,7 @@ surfacePoints(const TriangleTable& table,
 
 /** The points that are not one closed fan (surfacePoints' closed), ascending. */
 std::vector<std::uint32_t>
-unclosedPoints(const TriangleTable& table,
-               const std::vector<std::uint8_t>& in_mesh,
-               unsigned int threads = 1);
+unclosedPoints(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);
 
 /** The same, from surfacePoints' result. */
 std::vector<std::uint32_t>

@@ -41,7 +41,7 @@ foreach(name ${PCL_UFM_TESTS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 # The exact closing's SAT limits are tested where the library has the solver.
-if(CADICAL_INCLUDE_DIR AND CADICAL_LIBRARY)
+if(PCL_UFM_SAT_LIBRARY)
   target_compile_definitions(test_hole_closing PRIVATE PCL_UFM_HAVE_CADICAL)
 endif()
 
