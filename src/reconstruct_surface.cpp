@@ -275,6 +275,8 @@ runPipeline(const PointView& points,
     statistics.volumetric_regions = volume.regions;
     statistics.volumetric_points = volume.points;
     statistics.volumetric_batches = volume.batches;
+    statistics.volumetric_pockets = volume.pockets;
+    statistics.volumetric_deep_dents = volume.deep_dents;
     statistics.absorbed_pieces = report.absorption.pieces;
     statistics.absorbed_points = report.absorption.points;
     statistics.unpinched_points = report.unpinched.points;

@@ -78,6 +78,8 @@ closeSurface(const TriangleTable& table,
     report.volumetric_retry_regions += again.regions;
     volume.points += again.points;
     volume.batches += again.batches;
+    volume.pockets += again.pockets;
+    volume.deep_dents += again.deep_dents;
     volume.added_triangles += again.added_triangles;
     volume.removed_triangles += again.removed_triangles;
     // The unclosed regions before count once, as this pass's regions.

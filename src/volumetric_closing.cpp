@@ -8,7 +8,10 @@
 #include "min_cut.h"
 #include "ordered_blocks.h"
 #include "orientation.h"
+#include "pocket_tunnels.h"
+#include "point_dents.h"
 #include "surface_points.h"
+#include "volume_nodes.h"
 
 #include <algorithm>
 #include <array>
@@ -19,8 +22,6 @@ namespace pcl_ufm {
 
 namespace {
 
-/** A tetrahedron that is not a node of the cut graph. */
-constexpr std::uint32_t kBeyond = 0xfffffffeu;
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
  * costs (about 1 for a typical face). */
 constexpr double kMatchedSideWeight = 1000.0;
@@ -40,87 +41,6 @@ orientation(const double* p, const double* q, const double* r, const double* d)
   const double w[3] = {d[0] - p[0], d[1] - p[1], d[2] - p[2]};
   return w[0] * (u[1] * v[2] - u[2] * v[1]) + w[1] * (u[2] * v[0] - u[0] * v[2]) +
          w[2] * (u[0] * v[1] - u[1] * v[0]);
-}
-
-/** The cut surface misses points whose tetrahedra all have one label (a noise point
- * off the surface, say). For each such point of the large regions, in point order, one
- * of its tetrahedra takes the other label: the one with the most faces on tetrahedra of
- * that label (the lowest node number among equals), so that the surface makes a dent
- * through the point. Points with no such tetrahedron (deep in one side) stay off. */
-void
-dentToEveryPoint(const TriangleTable& table,
-                 const std::vector<std::uint8_t>& large,
-                 const std::vector<std::uint32_t>& band_triangles,
-                 const std::vector<std::uint32_t>& side_nodes,
-                 std::vector<std::uint8_t>& outside)
-{
-  const std::size_t nodes = outside.size();
-  // Face neighbours of each node, 4 at most (kNoCell: the infinite side).
-  std::vector<std::uint32_t> neighbour(4 * nodes, kBeyond);
-  std::vector<std::uint8_t> filled(nodes, 0);
-  for (std::size_t i = 0; i < band_triangles.size(); ++i) {
-    const std::uint32_t a = side_nodes[2 * i], b = side_nodes[2 * i + 1];
-    // Only what is known: the infinite side is outside, a tetrahedron beyond the nodes
-    // has no label.
-    if (a < kBeyond && b != kBeyond && filled[a] < 4)
-      neighbour[4 * a + filled[a]++] = b;
-    if (b < kBeyond && a != kBeyond && filled[b] < 4)
-      neighbour[4 * b + filled[b]++] = a;
-  }
-  // Triangles at each large point, through the band triangles.
-  const std::uint32_t n = table.vertex_count;
-  std::vector<std::uint32_t> offsets(n + 1, 0);
-  for (const std::uint32_t t : band_triangles)
-    for (int k = 0; k < 3; ++k)
-      if (large[table.corners[3 * t + k]])
-        ++offsets[table.corners[3 * t + k] + 1];
-  for (std::uint32_t v = 0; v < n; ++v)
-    offsets[v + 1] += offsets[v];
-  std::vector<std::uint32_t> at(offsets[n]);
-  {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::uint32_t i = 0; i < band_triangles.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t v = table.corners[3 * band_triangles[i] + k];
-        if (large[v])
-          at[fill[v]++] = i;
-      }
-  }
-  const auto label = [&outside](std::uint32_t node) {
-    return node == kNoCell ? std::uint8_t(1) : outside[node];
-  };
-  std::vector<std::uint32_t> cells;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (!large[v])
-      continue;
-    cells.clear();
-    bool seen[2] = {false, false};
-    for (std::uint32_t j = offsets[v]; j < offsets[v + 1]; ++j)
-      for (int side = 0; side < 2; ++side) {
-        const std::uint32_t node = side_nodes[2 * at[j] + side];
-        seen[label(node)] = true;
-        if (node != kNoCell)
-          cells.push_back(node);
-      }
-    if (seen[0] && seen[1])
-      continue;
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    const std::uint8_t other = seen[1] ? 0 : 1;
-    std::uint32_t best = kNoCell;
-    int best_count = 0;
-    for (const std::uint32_t cell : cells) {
-      int count = 0;
-      for (int k = 0; k < filled[cell]; ++k)
-        count += label(neighbour[4 * cell + k]) == other ? 1 : 0;
-      if (count > best_count) {
-        best_count = count;
-        best = cell;
-      }
-    }
-    if (best != kNoCell)
-      outside[best] = other;
-  }
 }
 
 /** Labels batches of region points one after the other, each seeing what the batches
@@ -200,7 +120,19 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   collectBand();
   report.cells += node_names_.size();
   buildAndSolve();
-  dentToEveryPoint(table_, large_, band_triangles_, side_nodes_, outside_);
+  {
+    std::vector<std::uint32_t> node_corners(4 * node_names_.size());
+    for (std::size_t i = 0; i < node_names_.size(); ++i) {
+      const std::uint32_t g = node_names_[i] / 2;
+      for (int k = 0; k < 3; ++k)
+        node_corners[4 * i + k] = table_.corners[3 * g + k];
+      node_corners[4 * i + 3] = table_.opposite[node_names_[i]];
+    }
+    const PocketReport pockets = tunnelPockets(side_nodes_, node_corners, outside_);
+    report.pockets += pockets.pockets;
+  }
+  report.deep_dents +=
+      dentToEveryPoint(table_, large_, band_triangles_, side_nodes_, node_, node_names_, outside_);
   replaceTriangles(report);
   report.repair_flips += makeInterfaceManifold(
       table_, indices_, large_, node_, node_names_, outside_, in_mesh_);

@@ -18,6 +18,8 @@ struct VolumetricReport {
   std::size_t added_triangles = 0;   ///< into the mesh at those points
   std::size_t removed_triangles = 0; ///< from the mesh at those points
   std::size_t repair_flips = 0;      ///< tetrahedra relabelled to make the interface manifold
+  std::size_t pockets = 0;    ///< bubbles the cut enclosed, tunnelled to or merged into the rest
+  std::size_t deep_dents = 0; ///< points put on the surface by a dent of several tetrahedra
 };
 
 /** Clusters of open points (not a closed disc, or on a small component) with at least
@@ -38,9 +40,11 @@ constexpr std::size_t kVolumetricBatchPoints = 150000;
  * between an inside and an outside tetrahedron costs its squared size (less where
  * umbrellas picked it, nothing when matched, as much as a matched side's wish at a
  * closed point beyond the region). The triangles there are then replaced by the faces
- * between the two labels (a closed set of Delaunay faces), single tetrahedra flip where
- * that makes the interface manifold at more points, and the exact closing makes the
- * rest manifold afterwards. The clusters go in batches of about \a batch_points, one
+ * between the two labels (a closed set of Delaunay faces). Before that, bubbles the cut
+ * enclosed are tunnelled to the rest or merged into it (pocket_tunnels.h) and the
+ * surface makes a dent to each point it misses (point_dents.h); after it, single
+ * tetrahedra flip where that makes the interface manifold at more points, and the exact
+ * closing makes the rest manifold afterwards. The clusters go in batches of about \a batch_points, one
  * after the other (large ones in pieces), each seeing the faces the batches before it
  * chose as surface with a known side: memory stays bounded whatever the region's size.
  * Needs the table's opposite vertices; does nothing without them. Deterministic: the

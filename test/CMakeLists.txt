@@ -21,6 +21,7 @@ set(PCL_UFM_TESTS
   test_hole_capping
   test_patch_topology
   test_min_cut
+  test_pocket_tunnels
   test_orientation
   test_mesh_quality
   test_reconstruction_shapes

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace {
 
 using pcl_ufm::samples::Shape;
@@ -188,3 +192,26 @@ TEST(ReconstructionShapes, AllDelaunayInitialCandidatesConvergeLess)
 }
 
 } // namespace
+
+TEST(ReconstructionShapes, TwoScanLayersCloseThroughEveryPoint)
+{
+  // A sphere scanned twice over a cap, the second scan one spacing inside the first
+  // (misaligned scans of a raw multi-scan cloud). The cut through the volume encloses
+  // bubbles between the layers (before they were joined to the surface: 9 points on
+  // small pieces) and misses points deep in one label (1 point on no triangle, 37 open).
+  // No genus is asserted: the surface through both layers has handles between them.
+  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 2);
+  const std::vector<float> second = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 1);
+  const double inward = 1.0 - std::sqrt(4.0 * M_PI / 8000.0);
+  for (std::size_t i = 0; i < second.size(); i += 3)
+    if (second[i + 2] > 0.3f)
+      for (int k = 0; k < 3; ++k)
+        xyz.push_back(static_cast<float>(second[i + k] * inward));
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  EXPECT_GT(statistics.volumetric_pockets, 0u);
+  EXPECT_GT(statistics.volumetric_deep_dents, 0u);
+  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
+  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+}

@@ -94,6 +94,14 @@ struct ReconstructionStatistics {
   /** Batches of about 150,000 points the volumetric step labelled one after the other
    * (its memory bound; a larger cluster is cut into pieces). */
   std::size_t volumetric_batches = 0;
+  /** Bubbles the minimum cut enclosed (a few tetrahedra of one label inside the other,
+   * between the layers of a multi-scan sheet, say): each joined to the rest of its
+   * label by a short tunnel of tetrahedra, or, where it touched that rest at a corner
+   * already, given the label around it. */
+  std::size_t volumetric_pockets = 0;
+  /** Points the cut surface missed and no single tetrahedron could reach, put on it by
+   * a dent of up to three tetrahedra, each relabelled without changing the topology. */
+  std::size_t volumetric_deep_dents = 0;
   /** Clusters the regions below left open that went through the volume a second time
    * (any size; their points and batches are counted above), the regions then closed
    * again. 0 when the first closing left nothing open. */

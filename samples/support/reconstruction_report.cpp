@@ -60,6 +60,8 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("volumetric regions: %zu\n", s.volumetric_regions);
   std::printf("volumetric points: %zu\n", s.volumetric_points);
   std::printf("volumetric batches: %zu\n", s.volumetric_batches);
+  std::printf("volumetric pockets: %zu\n", s.volumetric_pockets);
+  std::printf("volumetric deep dents: %zu\n", s.volumetric_deep_dents);
   std::printf("volumetric retry regions: %zu\n", s.volumetric_retry_regions);
   std::printf("closing extra rounds: %zu\n", s.closing_extra_rounds);
   std::printf("closing regions: %zu\n", s.closing_regions);

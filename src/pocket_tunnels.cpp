@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pocket_tunnels.h"
+
+#include "volume_nodes.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace pcl_ufm {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+
+/** Components of equal labels over the nodes' faces, numbered in the order of their
+ * lowest node. */
+struct LabelComponents {
+  std::vector<std::uint32_t> of;      ///< per node
+  std::vector<std::uint32_t> size;    ///< per component
+  std::vector<std::uint8_t> label;    ///< per component
+  std::vector<std::uint8_t> anchored; ///< per component: not a pocket
+  std::vector<std::uint32_t> member_offsets, members; ///< the pockets' nodes (CSR)
+};
+
+LabelComponents
+labelComponents(const FaceNeighbours& across, const std::vector<std::uint8_t>& outside)
+{
+  const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
+  LabelComponents c;
+  c.of.assign(nodes, kNone);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t seed = 0; seed < nodes; ++seed) {
+    if (c.of[seed] != kNone)
+      continue;
+    const std::uint32_t id = static_cast<std::uint32_t>(c.size.size());
+    const std::uint8_t label = outside[seed];
+    c.size.push_back(0);
+    c.label.push_back(label);
+    c.anchored.push_back(0);
+    c.of[seed] = id;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      ++c.size[id];
+      for (const std::uint32_t* w = across.begin(v); w != across.end(v); ++w) {
+        if (*w == kBeyond || (*w == kNoCell && label == 1))
+          c.anchored[id] = 1;
+        else if (*w < nodes && outside[*w] == label && c.of[*w] == kNone) {
+          c.of[*w] = id;
+          stack.push_back(*w);
+        }
+      }
+    }
+  }
+  // The largest component of each label is the region itself, enclosed or not.
+  for (std::uint8_t label = 0; label < 2; ++label) {
+    std::uint32_t best = kNone;
+    for (std::uint32_t v = 0; v < nodes; ++v)
+      if (outside[v] == label && (best == kNone || c.size[c.of[v]] > c.size[best]))
+        best = c.of[v];
+    if (best != kNone)
+      c.anchored[best] = 1;
+  }
+  const std::size_t components = c.size.size();
+  c.member_offsets.assign(components + 1, 0);
+  for (std::uint32_t v = 0; v < nodes; ++v)
+    if (!c.anchored[c.of[v]])
+      ++c.member_offsets[c.of[v] + 1];
+  for (std::size_t k = 0; k < components; ++k)
+    c.member_offsets[k + 1] += c.member_offsets[k];
+  c.members.resize(c.member_offsets[components]);
+  std::vector<std::uint32_t> fill(c.member_offsets.begin(), c.member_offsets.end() - 1);
+  for (std::uint32_t v = 0; v < nodes; ++v)
+    if (!c.anchored[c.of[v]])
+      c.members[fill[c.of[v]]++] = v;
+  return c;
+}
+
+/** Per component: whether it is a pocket sharing a corner with another component of its
+ * label. */
+std::vector<std::uint8_t>
+pinchedPockets(const LabelComponents& c,
+               const std::vector<std::uint32_t>& node_corners,
+               const std::vector<std::uint8_t>& outside)
+{
+  const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
+  std::vector<std::uint8_t> pinched(c.size.size(), 0);
+  // (corner, node) pairs sorted: the nodes at each corner together.
+  std::vector<std::uint64_t> at;
+  at.reserve(4 * std::size_t(nodes));
+  for (std::uint32_t v = 0; v < nodes; ++v)
+    for (int k = 0; k < 4; ++k)
+      at.push_back(std::uint64_t(node_corners[4 * std::size_t(v) + k]) << 32 | v);
+  std::sort(at.begin(), at.end());
+  for (std::size_t i = 0; i < at.size();) {
+    std::size_t j = i;
+    while (j < at.size() && at[j] >> 32 == at[i] >> 32)
+      ++j;
+    for (std::size_t a = i; a < j; ++a) {
+      const std::uint32_t p = static_cast<std::uint32_t>(at[a]);
+      if (c.anchored[c.of[p]] || pinched[c.of[p]])
+        continue;
+      for (std::size_t b = i; b < j && !pinched[c.of[p]]; ++b) {
+        const std::uint32_t q = static_cast<std::uint32_t>(at[b]);
+        pinched[c.of[p]] = outside[q] == outside[p] && c.of[q] != c.of[p];
+      }
+    }
+    i = j;
+  }
+  return pinched;
+}
+
+} // namespace
+
+PocketReport
+tunnelPockets(const std::vector<std::uint32_t>& side_nodes,
+              const std::vector<std::uint32_t>& node_corners,
+              std::vector<std::uint8_t>& outside,
+              std::size_t max_length)
+{
+  PocketReport report;
+  const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
+  if (nodes == 0)
+    return report;
+  const FaceNeighbours across(side_nodes, nodes);
+  LabelComponents c = labelComponents(across, outside);
+  const std::vector<std::uint8_t> pinched = pinchedPockets(c, node_corners, outside);
+  std::vector<std::uint32_t> parent(nodes, kNone), queue;
+  for (std::uint32_t id = 0; id < c.size.size(); ++id) {
+    if (c.anchored[id])
+      continue;
+    const std::uint32_t* first = &c.members[c.member_offsets[id]];
+    const std::uint32_t* last = &c.members[c.member_offsets[id + 1]];
+    const std::uint8_t label = c.label[id];
+    // A tunnel for an earlier pocket went through this one: it is open now.
+    if (std::any_of(first, last, [&](std::uint32_t v) { return outside[v] != label; }))
+      continue;
+    ++report.pockets;
+    if (pinched[id]) {
+      for (const std::uint32_t* v = first; v != last; ++v)
+        outside[*v] = 1 - label;
+      ++report.dissolved;
+      continue;
+    }
+    // Breadth first from the pocket through the other label, level by level, to a node
+    // beside a component of this label that is not a pocket (or beside the infinite
+    // side, for an outside pocket).
+    queue.assign(first, last);
+    for (const std::uint32_t v : queue)
+      parent[v] = v;
+    std::uint32_t reached = kNone;
+    std::size_t head = 0, length = 0, level_end = queue.size();
+    while (head < queue.size() && reached == kNone) {
+      if (head == level_end) {
+        if (++length > max_length)
+          break;
+        level_end = queue.size();
+      }
+      const std::uint32_t v = queue[head++];
+      const bool in_pocket = c.of[v] == id;
+      for (const std::uint32_t* w = across.begin(v); w != across.end(v); ++w) {
+        const bool goal = *w == kNoCell ? label == 1
+                                        : *w < nodes && outside[*w] == label &&
+                                              c.anchored[c.of[*w]];
+        if (goal && !in_pocket) {
+          reached = v;
+          break;
+        }
+        if (*w >= nodes || parent[*w] != kNone || outside[*w] == label)
+          continue;
+        parent[*w] = v;
+        queue.push_back(*w);
+      }
+    }
+    if (reached != kNone) {
+      for (std::uint32_t v = reached; c.of[v] != id; v = parent[v]) {
+        outside[v] = label;
+        ++report.flipped;
+      }
+      c.anchored[id] = 1;
+      ++report.tunnelled;
+    }
+    for (const std::uint32_t v : queue)
+      parent[v] = kNone;
+  }
+  return report;
+}
+
+} // namespace pcl_ufm

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "point_dents.h"
+
+#include "delaunay_cells.h"
+#include "volume_nodes.h"
+
+#include <algorithm>
+
+namespace pcl_ufm {
+
+namespace {
+
+/** A label that is not known: a tetrahedron beyond the nodes. */
+constexpr std::uint8_t kUnknown = 2;
+
+/** The labels around the nodes, read from the table where a face's neighbours do not
+ * tell (the tetrahedra at a corner or an edge). */
+class Labels {
+ public:
+  Labels(const TriangleTable& table,
+         const LargeArray<std::uint32_t>& node,
+         const std::vector<std::uint32_t>& node_names,
+         const std::vector<std::uint8_t>& outside)
+  : table_(table), node_(node), node_names_(node_names), outside_(outside)
+  {}
+
+  /** A face's side: a node's label, outside for the infinite one, else unknown. */
+  std::uint8_t
+  of(std::uint32_t side) const
+  {
+    return side == kNoCell ? 1 : side == kBeyond ? kUnknown : outside_[side];
+  }
+
+  /** Whether relabelling \a cell to \a other keeps the topology: its boundary meets
+   * the other label in a disc (one face and not the opposite corner, two faces and not
+   * the edge outside both, or three faces). */
+  bool
+  flipIsSimple(std::uint32_t cell, std::uint8_t other) const
+  {
+    std::uint32_t faces[4], corners[4];
+    cellFaces(table_, node_names_[cell], faces, corners);
+    int on[4], count = 0;
+    for (int k = 0; k < 4; ++k) {
+      const std::uint8_t label = across(faces[k], corners[k]);
+      if (label == kUnknown)
+        return false;
+      if (label == other)
+        on[count++] = k;
+    }
+    if (count == 3)
+      return true;
+    if (count == 1)
+      return !touches(corners[on[0]], kNoCell, other);
+    if (count == 2)
+      return !touches(corners[on[0]], corners[on[1]], other);
+    return false;
+  }
+
+ private:
+  /** The label across face f from the tetrahedron of f and corner d. */
+  std::uint8_t
+  across(std::uint32_t f, std::uint32_t d) const
+  {
+    const int side = table_.opposite[2 * f] == d ? 1 : 0;
+    if (table_.opposite[2 * f + side] == kNoOppositeVertex)
+      return 1;
+    const std::uint32_t name = cellName(table_, f, side);
+    if (name == kNoCell)
+      return 1;
+    const std::uint32_t k = node_[name];
+    return k == kNoCell ? kUnknown : outside_[k];
+  }
+
+  /** Whether a tetrahedron at corner x (and at y too, unless y is kNoCell) has label
+   * \a wanted or an unknown one. */
+  bool
+  touches(std::uint32_t x, std::uint32_t y, std::uint8_t wanted) const
+  {
+    const auto has = [y](const std::uint32_t* c, std::uint32_t d) {
+      return y == kNoCell || c[0] == y || c[1] == y || c[2] == y || d == y;
+    };
+    if (wanted == 1)
+      for (std::uint32_t s = table_.vertex_offsets[x]; s < table_.vertex_offsets[x + 1]; ++s) {
+        const std::uint32_t t = table_.vertex_triangles[s];
+        if (table_.opposite[2 * t + 1] == kNoOppositeVertex &&
+            has(&table_.corners[3 * t], kNoOppositeVertex))
+          return true; // the infinite tetrahedron on this face
+      }
+    bool found = false;
+    forEachCellAt(table_, x, [&](std::uint32_t name) {
+      if (found || !has(&table_.corners[3 * (name / 2)], table_.opposite[name]))
+        return;
+      const std::uint32_t k = node_[name];
+      found = k == kNoCell || outside_[k] == wanted;
+    });
+    return found;
+  }
+
+  const TriangleTable& table_;
+  const LargeArray<std::uint32_t>& node_;
+  const std::vector<std::uint32_t>& node_names_;
+  const std::vector<std::uint8_t>& outside_;
+};
+
+} // namespace
+
+std::size_t
+dentToEveryPoint(const TriangleTable& table,
+                 const std::vector<std::uint8_t>& large,
+                 const std::vector<std::uint32_t>& band_triangles,
+                 const std::vector<std::uint32_t>& side_nodes,
+                 const LargeArray<std::uint32_t>& node,
+                 const std::vector<std::uint32_t>& node_names,
+                 std::vector<std::uint8_t>& outside)
+{
+  const std::size_t nodes = outside.size();
+  const FaceNeighbours across(side_nodes, nodes);
+  const Labels labels(table, node, node_names, outside);
+  // Band triangles at each large point.
+  const std::uint32_t n = table.vertex_count;
+  std::vector<std::uint32_t> offsets(n + 1, 0);
+  for (const std::uint32_t t : band_triangles)
+    for (int k = 0; k < 3; ++k)
+      if (large[table.corners[3 * t + k]])
+        ++offsets[table.corners[3 * t + k] + 1];
+  for (std::uint32_t v = 0; v < n; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> at(offsets[n]);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t i = 0; i < band_triangles.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = table.corners[3 * band_triangles[i] + k];
+        if (large[v])
+          at[fill[v]++] = i;
+      }
+  }
+  const auto besideCount = [&](std::uint32_t cell, std::uint8_t other) {
+    int count = 0;
+    for (const std::uint32_t* w = across.begin(cell); w != across.end(cell); ++w)
+      count += labels.of(*w) == other ? 1 : 0;
+    return count;
+  };
+  std::vector<std::uint32_t> cells, queue, flipped;
+  std::vector<std::uint32_t> parent(nodes, kNoCell);
+  std::size_t reached = 0;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (!large[v])
+      continue;
+    cells.clear();
+    bool seen[2] = {false, false};
+    for (std::uint32_t j = offsets[v]; j < offsets[v + 1]; ++j)
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t cell = side_nodes[2 * at[j] + side];
+        if (cell == kBeyond)
+          continue;
+        seen[labels.of(cell)] = true;
+        if (cell != kNoCell)
+          cells.push_back(cell);
+      }
+    if (seen[0] && seen[1])
+      continue;
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    const std::uint8_t other = seen[1] ? 0 : 1;
+    const std::uint8_t own = 1 - other;
+    std::uint32_t best = kNoCell;
+    int best_count = 0;
+    for (const std::uint32_t cell : cells) {
+      const int count = besideCount(cell, other);
+      if (count > best_count) {
+        best_count = count;
+        best = cell;
+      }
+    }
+    if (best != kNoCell) {
+      outside[best] = other;
+      continue;
+    }
+    // Deeper: paths breadth first through this label from the point's tetrahedra.
+    const auto tryPath = [&](std::uint32_t from) {
+      flipped.clear();
+      for (std::uint32_t cell = from;; cell = parent[cell]) {
+        if (!labels.flipIsSimple(cell, other)) {
+          for (const std::uint32_t f : flipped)
+            outside[f] = own;
+          return false;
+        }
+        outside[cell] = other;
+        flipped.push_back(cell);
+        if (parent[cell] == cell)
+          return true;
+      }
+    };
+    queue.clear();
+    for (const std::uint32_t cell : cells) {
+      parent[cell] = cell;
+      queue.push_back(cell);
+    }
+    std::size_t head = 0, level_end = queue.size();
+    int length = 1, tries = 0;
+    while (head < queue.size() && tries < kDentPaths) {
+      if (head == level_end) {
+        if (++length > kDentLength)
+          break;
+        level_end = queue.size();
+      }
+      const std::uint32_t cell = queue[head++];
+      if (besideCount(cell, other) > 0 && (++tries, tryPath(cell))) {
+        ++reached;
+        break;
+      }
+      for (const std::uint32_t* w = across.begin(cell); w != across.end(cell); ++w)
+        if (*w < nodes && outside[*w] == own && parent[*w] == kNoCell) {
+          parent[*w] = cell;
+          queue.push_back(*w);
+        }
+    }
+    for (const std::uint32_t cell : queue)
+      parent[cell] = kNoCell;
+  }
+  return reached;
+}
+
+} // namespace pcl_ufm
