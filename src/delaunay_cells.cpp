@@ -40,13 +40,9 @@ cellFaces(const TriangleTable& table,
           std::uint32_t corners[4])
 {
   const std::uint32_t g = name / 2;
-  const std::uint32_t* c = &table.corners[3 * g];
-  const std::uint32_t d = table.opposite[name];
+  cellCorners(table, name, corners);
+  const std::uint32_t d = corners[0];
   // Face k is the one opposite corners[k].
-  corners[0] = d;
-  corners[1] = c[0];
-  corners[2] = c[1];
-  corners[3] = c[2];
   faces[0] = g;
   faces[1] = triangleOnEdge(table, table.triangle_edges[3 * g + 2], d); // c1 c2
   faces[2] = triangleOnEdge(table, table.triangle_edges[3 * g + 1], d); // c0 c2

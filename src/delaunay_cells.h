@@ -47,8 +47,20 @@ forEachCellAt(const TriangleTable& table, std::uint32_t v, Visit visit)
   }
 }
 
+/** The tetrahedron \a name's four corners: the vertex opposite its named face, then
+ * that face's three (ascending). */
+inline void
+cellCorners(const TriangleTable& table, std::uint32_t name, std::uint32_t corners[4])
+{
+  const std::uint32_t* c = &table.corners[3 * std::size_t(name / 2)];
+  corners[0] = table.opposite[name];
+  corners[1] = c[0];
+  corners[2] = c[1];
+  corners[3] = c[2];
+}
+
 /** The tetrahedron \a name's four faces (faces[0] the named one) and, for each, the
- * corner opposite it. */
+ * corner opposite it (cellCorners' order). */
 void
 cellFaces(const TriangleTable& table,
           std::uint32_t name,

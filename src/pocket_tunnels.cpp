@@ -86,12 +86,23 @@ pinchedPockets(const LabelComponents& c,
 {
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
   std::vector<std::uint8_t> pinched(c.size.size(), 0);
-  // (corner, node) pairs sorted: the nodes at each corner together.
+  // Only the pockets' corners matter: the few (corner, node) pairs at them, sorted so
+  // that the nodes at each corner come together.
+  std::vector<std::uint32_t> corners;
+  for (const std::uint32_t v : c.members)
+    corners.insert(corners.end(), &node_corners[4 * std::size_t(v)],
+                   &node_corners[4 * std::size_t(v)] + 4);
+  if (corners.empty())
+    return pinched;
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   std::vector<std::uint64_t> at;
-  at.reserve(4 * std::size_t(nodes));
   for (std::uint32_t v = 0; v < nodes; ++v)
-    for (int k = 0; k < 4; ++k)
-      at.push_back(std::uint64_t(node_corners[4 * std::size_t(v) + k]) << 32 | v);
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t corner = node_corners[4 * std::size_t(v) + k];
+      if (std::binary_search(corners.begin(), corners.end(), corner))
+        at.push_back(std::uint64_t(corner) << 32 | v);
+    }
   std::sort(at.begin(), at.end());
   for (std::size_t i = 0; i < at.size();) {
     std::size_t j = i;

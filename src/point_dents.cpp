@@ -76,19 +76,20 @@ class Labels {
   bool
   touches(std::uint32_t x, std::uint32_t y, std::uint8_t wanted) const
   {
-    const auto has = [y](const std::uint32_t* c, std::uint32_t d) {
-      return y == kNoCell || c[0] == y || c[1] == y || c[2] == y || d == y;
+    const auto has = [y](const std::uint32_t* c, int count) {
+      return y == kNoCell || std::find(c, c + count, y) != c + count;
     };
     if (wanted == 1)
       for (std::uint32_t s = table_.vertex_offsets[x]; s < table_.vertex_offsets[x + 1]; ++s) {
         const std::uint32_t t = table_.vertex_triangles[s];
-        if (table_.opposite[2 * t + 1] == kNoOppositeVertex &&
-            has(&table_.corners[3 * t], kNoOppositeVertex))
+        if (table_.opposite[2 * t + 1] == kNoOppositeVertex && has(&table_.corners[3 * t], 3))
           return true; // the infinite tetrahedron on this face
       }
     bool found = false;
     forEachCellAt(table_, x, [&](std::uint32_t name) {
-      if (found || !has(&table_.corners[3 * (name / 2)], table_.opposite[name]))
+      std::uint32_t corners[4];
+      cellCorners(table_, name, corners);
+      if (found || !has(corners, 4))
         return;
       const std::uint32_t k = node_[name];
       found = k == kNoCell || outside_[k] == wanted;

@@ -122,12 +122,8 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   buildAndSolve();
   {
     std::vector<std::uint32_t> node_corners(4 * node_names_.size());
-    for (std::size_t i = 0; i < node_names_.size(); ++i) {
-      const std::uint32_t g = node_names_[i] / 2;
-      for (int k = 0; k < 3; ++k)
-        node_corners[4 * i + k] = table_.corners[3 * g + k];
-      node_corners[4 * i + 3] = table_.opposite[node_names_[i]];
-    }
+    for (std::size_t i = 0; i < node_names_.size(); ++i)
+      cellCorners(table_, node_names_[i], &node_corners[4 * i]);
     const PocketReport pockets = tunnelPockets(side_nodes_, node_corners, outside_);
     report.pockets += pockets.pockets;
   }
