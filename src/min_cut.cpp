@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace pcl_ufm {
 
-MinCut::MinCut(std::size_t nodes) : nodes_(nodes), terminal_(nodes, 0.0) {}
+MinCut::MinCut(std::size_t nodes) : nodes_(nodes), terminal_(nodes, 0.0), first_(nodes + 1, 0)
+{}
 
 void
 MinCut::addTerminal(std::uint32_t node, double source, double sink)
@@ -18,36 +20,41 @@ MinCut::addTerminal(std::uint32_t node, double source, double sink)
 }
 
 void
-MinCut::addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward)
+MinCut::placeArcs()
 {
-  edges_.push_back({a, b, forward, backward});
-}
-
-void
-MinCut::build()
-{
-  first_.assign(nodes_ + 1, 0);
-  for (const Edge& e : edges_) {
-    ++first_[e.a + 1];
-    ++first_[e.b + 1];
-  }
   for (std::size_t i = 0; i < nodes_; ++i)
     first_[i + 1] += first_[i];
   const std::size_t arcs = first_[nodes_];
   head_.resize(arcs);
   sister_.resize(arcs);
   residual_.resize(arcs);
-  LargeArray<std::uint32_t> fill(first_.begin(), first_.end() - 1);
-  for (const Edge& e : edges_) {
-    const std::uint32_t ab = fill[e.a]++, ba = fill[e.b]++;
-    head_[ab] = e.b;
-    head_[ba] = e.a;
-    sister_[ab] = ba;
-    sister_[ba] = ab;
-    residual_[ab] = e.forward;
-    residual_[ba] = e.backward;
-  }
-  LargeArray<Edge>().swap(edges_);
+  fill_.assign(first_.begin(), first_.end() - 1);
+  arcs_placed_ = true;
+}
+
+void
+MinCut::addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward)
+{
+  if (!arcs_placed_)
+    placeArcs();
+  if (fill_[a] >= first_[a + 1] || fill_[b] >= first_[b + 1])
+    throw std::logic_error("MinCut::addEdge: an edge that countEdge did not count");
+  const std::uint32_t ab = fill_[a]++, ba = fill_[b]++;
+  head_[ab] = b;
+  head_[ba] = a;
+  sister_[ab] = ba;
+  sister_[ba] = ab;
+  residual_[ab] = forward;
+  residual_[ba] = backward;
+}
+
+void
+MinCut::build()
+{
+  // No edge at all: the offsets are still counts (all zero).
+  if (!arcs_placed_)
+    placeArcs();
+  LargeArray<std::uint32_t>().swap(fill_);
 
   parent_.assign(nodes_, kFree);
   in_sink_tree_.assign(nodes_, 0);

@@ -18,13 +18,18 @@ class MinCut {
   /** Capacities from the source to \a node and from \a node to the sink (added up). */
   void
   addTerminal(std::uint32_t node, double source, double sink);
-  /** Room for \a count edges, so that adding them does not reallocate. */
+  /** The edges come in two passes over the same edges in the same order: countEdge
+   * for each, then addEdge for each. The arcs are then placed where they belong as they
+   * come, with no list of edges beside them (in the volume's closing at 1M points, a
+   * list of 64 MB beside the arcs at a batch's peak). */
   void
-  reserveEdges(std::size_t count)
+  countEdge(std::uint32_t a, std::uint32_t b)
   {
-    edges_.reserve(count);
+    ++first_[a + 1];
+    ++first_[b + 1];
   }
-  /** An edge with capacity \a forward from a to b and \a backward from b to a. */
+  /** An edge with capacity \a forward from a to b and \a backward from b to a (counted
+   * before, in this order). */
   void
   addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward);
 
@@ -45,6 +50,8 @@ class MinCut {
   static constexpr std::int32_t kOrphan = -3;
 
   void
+  placeArcs();
+  void
   build();
   void
   augment(std::uint32_t middle);
@@ -56,16 +63,14 @@ class MinCut {
   // Huge-page arrays: a batch of the volume's closing has millions of arcs, and its
   // graph's memory is fresh each time.
   std::size_t nodes_;
-  // Edges as added, turned into CSR arcs by build().
-  struct Edge {
-    std::uint32_t a, b;
-    double forward, backward;
-  };
-  LargeArray<Edge> edges_;
   LargeArray<double> terminal_; ///< source minus sink residual, per node
   double flow_ = 0.0;
 
-  LargeArray<std::uint32_t> first_;  ///< nodes + 1: arcs of node i are first_[i]..
+  /** nodes + 1: arcs of node i are first_[i]..; before placeArcs, arcs counted at node
+   * i - 1. */
+  LargeArray<std::uint32_t> first_;
+  LargeArray<std::uint32_t> fill_;   ///< per node while edges come: its next arc
+  bool arcs_placed_ = false;
   LargeArray<std::uint32_t> head_;   ///< per arc
   LargeArray<std::uint32_t> sister_; ///< per arc: its reverse
   LargeArray<double> residual_;      ///< per arc

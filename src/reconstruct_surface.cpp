@@ -252,6 +252,7 @@ runPipeline(const PointView& points,
   LargeArray<std::uint32_t>().swap(table.triangle_slots);
   matching.setGeometricIndex(nullptr);
   std::vector<std::uint8_t>().swap(geometric);
+  releaseFreedMemory();
   // Outward sides known from the volumetric step (empty: none), for the orientation.
   std::vector<std::int8_t> outward;
   if (parameters.close_holes) {

@@ -5,6 +5,7 @@
 #include "gabriel_test.h"
 #include "hole_closing.h"
 #include "interface_repair.h"
+#include "memory_guard.h"
 #include "min_cut.h"
 #include "ordered_blocks.h"
 #include "orientation.h"
@@ -116,8 +117,12 @@ class VolumeLabeller {
 void
 VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport& report)
 {
+  // The heap the last batch (and the band's scratch) freed goes back to the system
+  // before the cut graph, the batch's largest allocation, is built.
+  releaseFreedMemory();
   growRegion(points);
   collectBand();
+  releaseFreedMemory();
   report.cells += node_names_.size();
   buildAndSolve();
   {
@@ -266,7 +271,12 @@ VolumeLabeller::buildAndSolve()
 {
   const std::size_t nodes = node_names_.size();
   MinCut graph(nodes);
-  graph.reserveEdges(band_triangles_.size());
+  // The edges (faces off the mesh between two nodes) counted first, as MinCut asks.
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+    const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
+    if (!in_mesh_[band_triangles_[i]] && a < kBeyond && b < kBeyond)
+      graph.countEdge(a, b);
+  }
   for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];

@@ -89,6 +89,8 @@ TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
     for (const auto& e : g.edges)
+      cut.countEdge(e.a, e.b);
+    for (const auto& e : g.edges)
       cut.addEdge(e.a, e.b, e.forward, e.backward);
     const double flow = cut.solve();
     // The capacity of the cut the labels make: source links into the sink side, sink
@@ -113,6 +115,9 @@ TEST(MinCut, ChainIsCutAtItsWeakestLink)
   pcl_ufm::MinCut cut(4);
   cut.addTerminal(0, 5.0, 0.0);
   cut.addTerminal(3, 0.0, 5.0);
+  cut.countEdge(0, 1);
+  cut.countEdge(1, 2);
+  cut.countEdge(2, 3);
   cut.addEdge(0, 1, 4.0, 0.0);
   cut.addEdge(1, 2, 1.5, 0.0);
   cut.addEdge(2, 3, 3.0, 0.0);
@@ -121,6 +126,14 @@ TEST(MinCut, ChainIsCutAtItsWeakestLink)
   EXPECT_TRUE(cut.onSourceSide(1));
   EXPECT_FALSE(cut.onSourceSide(2));
   EXPECT_FALSE(cut.onSourceSide(3));
+}
+
+TEST(MinCut, AnEdgeThatWasNotCountedIsRefused)
+{
+  pcl_ufm::MinCut cut(3);
+  cut.countEdge(0, 1);
+  cut.addEdge(0, 1, 1.0, 1.0);
+  EXPECT_THROW(cut.addEdge(1, 2, 1.0, 1.0), std::logic_error);
 }
 
 TEST(MinCut, BothTerminalsOnOneNodeCancel)
@@ -146,6 +159,8 @@ TEST(MinCut, SameGraphSameCut)
     pcl_ufm::MinCut cut(g.nodes);
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
+    for (const auto& e : g.edges)
+      cut.countEdge(e.a, e.b);
     for (const auto& e : g.edges)
       cut.addEdge(e.a, e.b, e.forward, e.backward);
     cut.solve();
