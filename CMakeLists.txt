@@ -81,6 +81,7 @@ add_library(pcl_ufm_core OBJECT
   src/hole_capping.cpp
   src/patch_topology.cpp
   src/volumetric_closing.cpp
+  src/inner_layers.cpp
   src/pocket_tunnels.cpp
   src/point_dents.cpp
   src/delaunay_cells.cpp

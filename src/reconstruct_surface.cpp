@@ -278,6 +278,7 @@ runPipeline(const PointView& points,
     statistics.volumetric_batches = volume.batches;
     statistics.volumetric_pockets = volume.pockets;
     statistics.volumetric_deep_dents = volume.deep_dents;
+    statistics.volumetric_inner_layer_triangles = volume.inner_layer_triangles;
     statistics.absorbed_pieces = report.absorption.pieces;
     statistics.absorbed_points = report.absorption.points;
     statistics.unpinched_points = report.unpinched.points;

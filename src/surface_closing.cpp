@@ -80,6 +80,7 @@ closeSurface(const TriangleTable& table,
     volume.batches += again.batches;
     volume.pockets += again.pockets;
     volume.deep_dents += again.deep_dents;
+    volume.inner_layer_triangles += again.inner_layer_triangles;
     volume.added_triangles += again.added_triangles;
     volume.removed_triangles += again.removed_triangles;
     // The unclosed regions before count once, as this pass's regions.

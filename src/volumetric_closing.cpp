@@ -4,6 +4,7 @@
 #include "delaunay_cells.h"
 #include "gabriel_test.h"
 #include "hole_closing.h"
+#include "inner_layers.h"
 #include "interface_repair.h"
 #include "memory_guard.h"
 #include "min_cut.h"
@@ -88,7 +89,7 @@ class VolumeLabeller {
   std::vector<std::vector<std::uint32_t>>
   inOrder(std::size_t count, Collect collect) const;
   void
-  buildAndSolve();
+  buildAndSolve(VolumetricReport& report);
   void
   replaceTriangles(VolumetricReport& report);
   void
@@ -124,7 +125,7 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   collectBand();
   releaseFreedMemory();
   report.cells += node_names_.size();
-  buildAndSolve();
+  buildAndSolve(report);
   {
     std::vector<std::uint32_t> node_corners(4 * node_names_.size());
     for (std::size_t i = 0; i < node_names_.size(); ++i)
@@ -267,7 +268,7 @@ VolumeLabeller::inOrder(std::size_t count, Collect collect) const
 }
 
 void
-VolumeLabeller::buildAndSolve()
+VolumeLabeller::buildAndSolve(VolumetricReport& report)
 {
   const std::size_t nodes = node_names_.size();
   MinCut graph(nodes);
@@ -315,6 +316,14 @@ VolumeLabeller::buildAndSolve()
     }
     if (front < 0)
       continue;
+    // Behind another layer (the inner of two overlapping scans), the wishes would make
+    // the cut enclose the space between the layers as a bubble; this triangle makes none,
+    // and the cut follows the outer layer.
+    if (liesBehindAnotherLayer(
+            table_, xyz_, in_mesh_, outward_, t, front, kLayerRayLength * typical_)) {
+      ++report.inner_layer_triangles;
+      continue;
+    }
     const std::uint32_t outer = side_nodes_[2 * i + front];
     const std::uint32_t inner = side_nodes_[2 * i + 1 - front];
     if (outer < kBeyond)

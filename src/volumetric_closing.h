@@ -20,6 +20,8 @@ struct VolumetricReport {
   std::size_t repair_flips = 0;      ///< tetrahedra relabelled to make the interface manifold
   std::size_t pockets = 0;    ///< bubbles the cut enclosed, tunnelled to or merged into the rest
   std::size_t deep_dents = 0; ///< points put on the surface by a dent of several tetrahedra
+  /// matched triangles behind another layer (liesBehindAnotherLayer): no side wishes
+  std::size_t inner_layer_triangles = 0;
 };
 
 /** Clusters of open points (not a closed disc, or on a small component) with at least

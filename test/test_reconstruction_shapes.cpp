@@ -193,13 +193,59 @@ TEST(ReconstructionShapes, AllDelaunayInitialCandidatesConvergeLess)
 
 } // namespace
 
-TEST(ReconstructionShapes, TwoScanLayersCloseThroughEveryPoint)
+/** A sphere scanned twice over a cap, the second scan a distance inside the first
+ * (misaligned scans of a raw multi-scan cloud): the sphere's and the cap's samples
+ * (seeds), the distance in sample spacings. */
+struct TwoLayers {
+  std::uint32_t sphere_seed;
+  std::uint32_t cap_seed;
+  double spacings;
+};
+
+class TwoScanLayers : public ::testing::TestWithParam<TwoLayers> {};
+
+TEST_P(TwoScanLayers, CloseThroughEveryPoint)
 {
-  // A sphere scanned twice over a cap, the second scan one spacing inside the first
-  // (misaligned scans of a raw multi-scan cloud). The cut through the volume encloses
-  // bubbles between the layers (before they were joined to the surface: 9 points on
-  // small pieces) and misses points deep in one label (1 point on no triangle, 37 open).
-  // No genus is asserted: the surface through both layers has handles between them.
+  // Following both layers, the cut through the volume enclosed the space between them as
+  // bubbles and missed points deep in one label. The first cloud, before the bubbles were
+  // tunnelled and the deep points dented: 37 open points, 9 on small pieces, 1 on no
+  // triangle; the other three, before the cap's triangles behind the sphere's were left
+  // out of the cut's wishes: 20 open and 1 on no triangle, 11 open, 13 open. No genus is
+  // asserted: the surface through both layers may have handles between them.
+  const TwoLayers layers = GetParam();
+  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.sphere_seed);
+  const std::vector<float> second =
+      t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.cap_seed);
+  const double inward = 1.0 - layers.spacings * std::sqrt(4.0 * M_PI / 8000.0);
+  for (std::size_t i = 0; i < second.size(); i += 3)
+    if (second[i + 2] > 0.3f)
+      for (int k = 0; k < 3; ++k)
+        xyz.push_back(static_cast<float>(second[i + k] * inward));
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  EXPECT_GT(statistics.volumetric_inner_layer_triangles, 0u);
+  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
+  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SphereWithASecondScanOfACap,
+                         TwoScanLayers,
+                         ::testing::Values(TwoLayers{2, 1, 1.0},
+                                           TwoLayers{1, 2, 1.0},
+                                           TwoLayers{4, 3, 1.0},
+                                           TwoLayers{5, 6, 1.5}),
+                         [](const ::testing::TestParamInfo<TwoLayers>& info) {
+                           const TwoLayers& p = info.param;
+                           return "sphere" + std::to_string(p.sphere_seed) + "_cap" +
+                                  std::to_string(p.cap_seed) + "_" +
+                                  std::to_string(static_cast<int>(p.spacings * 10)) +
+                                  "tenths_inside";
+                         });
+
+TEST(ReconstructionShapes, TwoScanLayersAreTunnelledAndDented)
+{
+  // The first cloud above needs the bubbles tunnelled and the deep points dented.
   std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 2);
   const std::vector<float> second = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 1);
   const double inward = 1.0 - std::sqrt(4.0 * M_PI / 8000.0);
@@ -208,10 +254,8 @@ TEST(ReconstructionShapes, TwoScanLayersCloseThroughEveryPoint)
       for (int k = 0; k < 3; ++k)
         xyz.push_back(static_cast<float>(second[i + k] * inward));
   pcl_ufm::ReconstructionStatistics statistics;
-  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
   EXPECT_GT(statistics.volumetric_pockets, 0u);
   EXPECT_GT(statistics.volumetric_deep_dents, 0u);
-  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
-  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
 }

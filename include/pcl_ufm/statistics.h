@@ -102,6 +102,11 @@ struct ReconstructionStatistics {
   /** Points the cut surface missed and no single tetrahedron could reach, put on it by
    * a dent of up to three tetrahedra, each relabelled without changing the topology. */
   std::size_t volumetric_deep_dents = 0;
+  /** Matched triangles behind another layer of the surface (the inner of two
+   * overlapping scans: the ray along the triangle's outward normal meets a matched
+   * triangle facing the same way within a few triangle sizes), which ask the cut for no
+   * side: following both layers, it enclosed the space between them as bubbles. */
+  std::size_t volumetric_inner_layer_triangles = 0;
   /** Clusters the regions below left open that went through the volume a second time
    * (any size; their points and batches are counted above), the regions then closed
    * again. 0 when the first closing left nothing open. */

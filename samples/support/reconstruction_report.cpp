@@ -62,6 +62,7 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("volumetric batches: %zu\n", s.volumetric_batches);
   std::printf("volumetric pockets: %zu\n", s.volumetric_pockets);
   std::printf("volumetric deep dents: %zu\n", s.volumetric_deep_dents);
+  std::printf("volumetric inner layer triangles: %zu\n", s.volumetric_inner_layer_triangles);
   std::printf("volumetric retry regions: %zu\n", s.volumetric_retry_regions);
   std::printf("closing extra rounds: %zu\n", s.closing_extra_rounds);
   std::printf("closing regions: %zu\n", s.closing_regions);
