@@ -42,7 +42,7 @@ liesBehindAnotherLayer(const TriangleTable& table,
                        int front,
                        double max_distance)
 {
-  if (outward[t] == 0 || table.opposite[2 * std::size_t(t) + front] == kNoOppositeVertex)
+  if (outward[t] == 0)
     return false;
   const std::uint32_t* c = &table.corners[3 * std::size_t(t)];
   double origin[3], direction[3];
@@ -57,12 +57,13 @@ liesBehindAnotherLayer(const TriangleTable& table,
   for (int k = 0; k < 3; ++k)
     direction[k] *= outward[t] / length;
 
+  // cellName gives kNoCell for the infinite tetrahedron: the ray leaves the hull.
   std::uint32_t cell = cellName(table, t, front), entry = t;
   for (int step = 0; step < kLayerRaySteps && cell != kNoCell; ++step) {
     std::uint32_t faces[4], corners[4];
     cellFaces(table, cell, faces, corners);
     // The exit: the nearest crossing ahead of the origin of the other faces' planes.
-    double nearest = std::numeric_limits<double>::infinity();
+    double nearest = std::numeric_limits<double>::infinity(), exit_along = 0.0;
     int exit = -1;
     for (int k = 0; k < 4; ++k) {
       if (faces[k] == entry || faces[k] == kNoCell)
@@ -78,20 +79,16 @@ liesBehindAnotherLayer(const TriangleTable& table,
       if (distance > 0.0 && distance < nearest) {
         nearest = distance;
         exit = k;
+        exit_along = along;
       }
     }
     if (exit < 0 || !(nearest <= max_distance))
       return false;
     const std::uint32_t f = faces[exit];
-    if (in_mesh[f] && outward[f] != 0) {
-      double normal[3];
-      faceNormal(table, xyz, f, normal);
-      return outward[f] * dot(normal, direction) > 0.0;
-    }
-    // On through f into the tetrahedron on its other side (none: the ray leaves the hull).
+    if (in_mesh[f] && outward[f] != 0)
+      return outward[f] * exit_along > 0.0;
+    // On through f into the tetrahedron on its other side.
     const int side = table.opposite[2 * std::size_t(f)] == corners[exit] ? 0 : 1;
-    if (table.opposite[2 * std::size_t(f) + 1 - side] == kNoOppositeVertex)
-      return false;
     cell = cellName(table, f, 1 - side);
     entry = f;
   }

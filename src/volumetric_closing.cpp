@@ -118,11 +118,10 @@ class VolumeLabeller {
 void
 VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport& report)
 {
-  // The heap the last batch (and the band's scratch) freed goes back to the system
-  // before the cut graph, the batch's largest allocation, is built.
-  releaseFreedMemory();
   growRegion(points);
   collectBand();
+  // The heap the last batch and the band's scratch freed goes back to the system
+  // before the cut graph, the batch's largest allocation, is built.
   releaseFreedMemory();
   report.cells += node_names_.size();
   buildAndSolve(report);
@@ -272,12 +271,15 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
 {
   const std::size_t nodes = node_names_.size();
   MinCut graph(nodes);
-  // The edges (faces off the mesh between two nodes) counted first, as MinCut asks.
-  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
-    const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
-    if (!in_mesh_[band_triangles_[i]] && a < kBeyond && b < kBeyond)
-      graph.countEdge(a, b);
-  }
+  // The graph's edges: the faces off the mesh between two nodes, counted first, as
+  // MinCut asks.
+  const auto isEdge = [this](std::size_t i) {
+    return !in_mesh_[band_triangles_[i]] && side_nodes_[2 * i] < kBeyond &&
+           side_nodes_[2 * i + 1] < kBeyond;
+  };
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i)
+    if (isEdge(i))
+      graph.countEdge(side_nodes_[2 * i], side_nodes_[2 * i + 1]);
   for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];
@@ -292,13 +294,12 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
       for (int k = 0; k < 3; ++k)
         if (!large_[c[k]] && !open_[c[k]])
           cost = kMatchedSideWeight;
-      const bool node_a = a < kBeyond, node_b = b < kBeyond;
-      if (a == kNoCell && node_b)
-        graph.addTerminal(b, cost, 0.0);
-      else if (b == kNoCell && node_a)
-        graph.addTerminal(a, cost, 0.0);
-      else if (node_a && node_b)
+      if (isEdge(i))
         graph.addEdge(a, b, cost, cost);
+      else if (a == kNoCell && b < kBeyond)
+        graph.addTerminal(b, cost, 0.0);
+      else if (b == kNoCell && a < kBeyond)
+        graph.addTerminal(a, cost, 0.0);
     }
     if (!in_mesh_[t] || outward_[t] == 0)
       continue;

@@ -193,6 +193,8 @@ TEST(ReconstructionShapes, AllDelaunayInitialCandidatesConvergeLess)
 
 } // namespace
 
+namespace {
+
 /** A sphere scanned twice over a cap, the second scan a distance inside the first
  * (misaligned scans of a raw multi-scan cloud): the sphere's and the cap's samples
  * (seeds), the distance in sample spacings. */
@@ -201,6 +203,24 @@ struct TwoLayers {
   std::uint32_t cap_seed;
   double spacings;
 };
+
+/** The cloud: 8,000 sphere samples, plus those of a second sampling with z > 0.3 moved
+ * inward by the distance. */
+std::vector<float>
+twoLayerCloud(const TwoLayers& layers)
+{
+  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.sphere_seed);
+  const std::vector<float> second =
+      t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.cap_seed);
+  const double inward = 1.0 - layers.spacings * std::sqrt(4.0 * M_PI / 8000.0);
+  for (std::size_t i = 0; i < second.size(); i += 3)
+    if (second[i + 2] > 0.3f)
+      for (int k = 0; k < 3; ++k)
+        xyz.push_back(static_cast<float>(second[i + k] * inward));
+  return xyz;
+}
+
+} // namespace
 
 class TwoScanLayers : public ::testing::TestWithParam<TwoLayers> {};
 
@@ -212,15 +232,7 @@ TEST_P(TwoScanLayers, CloseThroughEveryPoint)
   // triangle; the other three, before the cap's triangles behind the sphere's were left
   // out of the cut's wishes: 20 open and 1 on no triangle, 11 open, 13 open. No genus is
   // asserted: the surface through both layers may have handles between them.
-  const TwoLayers layers = GetParam();
-  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.sphere_seed);
-  const std::vector<float> second =
-      t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.cap_seed);
-  const double inward = 1.0 - layers.spacings * std::sqrt(4.0 * M_PI / 8000.0);
-  for (std::size_t i = 0; i < second.size(); i += 3)
-    if (second[i + 2] > 0.3f)
-      for (int k = 0; k < 3; ++k)
-        xyz.push_back(static_cast<float>(second[i + k] * inward));
+  const std::vector<float> xyz = twoLayerCloud(GetParam());
   pcl_ufm::ReconstructionStatistics statistics;
   const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
@@ -246,13 +258,7 @@ INSTANTIATE_TEST_SUITE_P(SphereWithASecondScanOfACap,
 TEST(ReconstructionShapes, TwoScanLayersAreTunnelledAndDented)
 {
   // The first cloud above needs the bubbles tunnelled and the deep points dented.
-  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 2);
-  const std::vector<float> second = t::sampleCoordinates(Shape::sphere, 8000, 0.05, 1);
-  const double inward = 1.0 - std::sqrt(4.0 * M_PI / 8000.0);
-  for (std::size_t i = 0; i < second.size(); i += 3)
-    if (second[i + 2] > 0.3f)
-      for (int k = 0; k < 3; ++k)
-        xyz.push_back(static_cast<float>(second[i + k] * inward));
+  const std::vector<float> xyz = twoLayerCloud(TwoLayers{2, 1, 1.0});
   pcl_ufm::ReconstructionStatistics statistics;
   t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
   ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
