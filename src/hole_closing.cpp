@@ -708,7 +708,8 @@ class RegionSolver {
 
   /** Whether the chosen triangles close the region as a hole is closed: each piece of
    * the surface that the triangles at the region's points make (fixed and chosen) must
-   * have genus 0 unless it is a whole closed surface, and no piece may be a closed
+   * have genus 0 (at most ClosingLimits::allowed_genus) unless it is a whole closed
+   * surface, and no piece may be a closed
    * bubble of chosen triangles only, apart from the fixed surface (unless the region
    * has no fixed triangle: a small object of its own). A hole is filled by a disc; a
    * tube across it, or a separate bubble, would add what the cloud does not show. When
@@ -738,7 +739,8 @@ class RegionSolver {
     bool none = true;
     for (std::size_t c = 0; c < topology.components; ++c) {
       const bool closed = topology.component_loops[c] == 0;
-      const bool handle = !closed && topology.component_genus[c] > 0;
+      const bool handle =
+          !closed && topology.component_genus[c] > static_cast<long>(limits_.allowed_genus);
       const bool bubble = closed && !has_fixed[c] && !fixed_.empty();
       if (!handle && !bubble)
         continue;

@@ -53,6 +53,10 @@ struct ClosingLimits {
   std::size_t sat_base_conflicts = 100000;
   std::size_t sat_conflicts_per_point = 100;
   std::size_t sat_total_conflicts = 0;
+  /** The genus a piece of the surface at a region may have (unless it is a whole closed
+   * surface): 0, a hole is filled by a disc. The last passes of the closing allow more
+   * where a disc was not found (closeSurface). */
+  std::size_t allowed_genus = 0;
 };
 
 /** Closes the holes the matching left (../ALGORITHM.md section 8b). A point is good when
@@ -63,7 +67,7 @@ struct ClosingLimits {
  * the UFM preference (larger M_f, then smaller size) by backtracking; a region without a
  * solution grows by one ring of points and is tried again. Only Delaunay triangles are
  * ever added, so no self-intersection can arise. A region's solution must add no handle
- * and no separate bubble; a cluster over ClosingLimits::piece_points is closed in
+ * (beyond ClosingLimits::allowed_genus) and no separate bubble; a cluster over ClosingLimits::piece_points is closed in
  * pieces.
  *
  * \param in_mesh per triangle, 1 when in the mesh; updated

@@ -192,12 +192,38 @@ closeSurface(const TriangleTable& table,
     restore(repaired);
   else if (left > 0)
     repair(openPoints(table, in_mesh, threads).unclosed);
+  // Last, regions whose only manifold fills go through a handle (two sheets of a
+  // multi-scan layer touching, a hole whose rim another sheet crosses): a closed surface
+  // of higher genus rather than an open one. The fewest handles first.
+  for (const std::size_t genus : kHandlePassGenus) {
+    if (left == 0 || openPoints(table, in_mesh, threads).open_or_small == 0)
+      break;
+    ClosingLimits limits;
+    limits.allowed_genus = genus;
+    const ClosingReport pass = closeHoles(
+        table,
+        indices,
+        in_mesh,
+        limits,
+        [&progress](double) { return progress.report(Stage::closing, 1.0); },
+        threads);
+    if (progress.cancelled()) {
+      report.cancelled = true;
+      return report;
+    }
+    ++report.handles.passes;
+    report.handles.regions += pass.closed_regions;
+    report.handles.points += pass.closed_points;
+    report.handles.added_triangles += pass.added_triangles;
+    report.handles.removed_triangles += pass.removed_triangles;
+    settle();
+  }
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.
   const std::size_t added = volume.added_triangles + closing.added_triangles +
                             report.absorption.added_triangles +
                             report.unpinched.added_triangles +
-                            report.capped.added_triangles;
+                            report.capped.added_triangles + report.handles.added_triangles;
   if (added > 0)
     report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
   return report;

@@ -15,6 +15,19 @@
 
 namespace pcl_ufm {
 
+/** What the closing's last passes, with handles allowed, did. */
+struct HandlePassReport {
+  std::size_t passes = 0;  ///< exact closings run with a genus allowed
+  std::size_t regions = 0; ///< regions they closed
+  std::size_t points = 0;  ///< points they made closed discs (or took off small pieces)
+  std::size_t added_triangles = 0;
+  std::size_t removed_triangles = 0;
+};
+
+/** The genus a region's fill may have in the closing's last passes, one pass each
+ * while points are open: the fewest handles first, then any. */
+constexpr std::size_t kHandlePassGenus[] = {1, 2, 4, static_cast<std::size_t>(-1)};
+
 /** What closing the matched surface did, over all its passes. */
 struct SurfaceClosingReport {
   VolumetricReport volume;             ///< both volumetric passes, summed
@@ -26,6 +39,7 @@ struct SurfaceClosingReport {
   PinchRepairReport unpinched;         ///< pinched points made one fan
   HoleCappingReport capped;            ///< holes left, closed by a cone or a cap
   std::size_t recapped_points = 0;     ///< spikes moved by recapSpikes
+  HandlePassReport handles;            ///< regions closed through a handle at last
   bool cancelled = false;              ///< the progress callback said stop
 };
 
@@ -41,8 +55,9 @@ constexpr std::size_t kClosingExtraRounds = 2;
  * still open or on small pieces, holes are capped (capSmallHoles) and pinched points
  * (two closed fans) made one fan (unpinchPoints), kept if that closes everything; else
  * that is undone, the retry and the absorption run again while they help
- * (kClosingExtraRounds), and the caps and pinch moves follow; last, spikes are moved
- * (recapSpikes).
+ * (kClosingExtraRounds), and the caps and pinch moves follow; where points are still
+ * open then, the exact closing runs again allowing handles (kHandlePassGenus); last,
+ * spikes are moved (recapSpikes).
  * \a outward gets the outward sides the volume knows (see closeLargeRegionsByVolume).
  * On a cancel the mesh is left partly closed and the report says so. The result does
  * not depend on \a threads. */

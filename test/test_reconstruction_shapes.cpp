@@ -110,6 +110,21 @@ TEST(ReconstructionShapes, RegionsTheExactClosingCannotSolveGoThroughTheVolumeAg
   expectOneClosedSurface(xyz, triangles, statistics, 1);
 }
 
+TEST(ReconstructionShapes, RegionsWithNoDiscFillAreClosedThroughAHandle)
+{
+  // At 40% of the spacing in noise (four times the issue's), one region of this double
+  // torus has no manifold fill without a handle, whatever the volume does: 14 points
+  // stayed open before the last passes allowed one.
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::double_torus, 20000, 0.40, 4);
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, pcl_ufm::Parameters(), statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  EXPECT_GT(statistics.closing_handle_passes, 0u);
+  EXPECT_GT(statistics.closing_handle_regions, 0u);
+  t::expectOneClosedSurfaceThroughEveryPoint(xyz, triangles, statistics);
+  EXPECT_GT(t::signedVolume(xyz, triangles), 0.0);
+}
+
 TEST(ReconstructionShapes, SmallClosedPiecesAreStitchedIntoTheSurface)
 {
   // At 30% of the spacing in noise the matching builds tetrahedron-like bubbles beside
@@ -202,17 +217,20 @@ struct TwoLayers {
   std::uint32_t sphere_seed;
   std::uint32_t cap_seed;
   double spacings;
+  std::size_t points = 8000;
 };
 
-/** The cloud: 8,000 sphere samples, plus those of a second sampling with z > 0.3 moved
- * inward by the distance. */
+/** The cloud: the sphere's samples (8,000 unless said), plus those of a second sampling
+ * with z > 0.3 moved inward by the distance. */
 std::vector<float>
 twoLayerCloud(const TwoLayers& layers)
 {
-  std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.sphere_seed);
+  std::vector<float> xyz =
+      t::sampleCoordinates(Shape::sphere, layers.points, 0.05, layers.sphere_seed);
   const std::vector<float> second =
-      t::sampleCoordinates(Shape::sphere, 8000, 0.05, layers.cap_seed);
-  const double inward = 1.0 - layers.spacings * std::sqrt(4.0 * M_PI / 8000.0);
+      t::sampleCoordinates(Shape::sphere, layers.points, 0.05, layers.cap_seed);
+  const double inward =
+      1.0 - layers.spacings * std::sqrt(4.0 * M_PI / static_cast<double>(layers.points));
   for (std::size_t i = 0; i < second.size(); i += 3)
     if (second[i + 2] > 0.3f)
       for (int k = 0; k < 3; ++k)
@@ -246,10 +264,16 @@ INSTANTIATE_TEST_SUITE_P(SphereWithASecondScanOfACap,
                          ::testing::Values(TwoLayers{2, 1, 1.0},
                                            TwoLayers{1, 2, 1.0},
                                            TwoLayers{4, 3, 1.0},
-                                           TwoLayers{5, 6, 1.5}),
+                                           TwoLayers{5, 6, 1.5},
+                                           // Closed only through handles between the
+                                           // layers (closing_handle_regions): before,
+                                           // 9 open points, 11 on small pieces, 2 on
+                                           // no triangle.
+                                           TwoLayers{1, 2, 1.5, 20000}),
                          [](const ::testing::TestParamInfo<TwoLayers>& info) {
                            const TwoLayers& p = info.param;
-                           return "sphere" + std::to_string(p.sphere_seed) + "_cap" +
+                           return "sphere" + std::to_string(p.points) + "_" +
+                                  std::to_string(p.sphere_seed) + "_cap" +
                                   std::to_string(p.cap_seed) + "_" +
                                   std::to_string(static_cast<int>(p.spacings * 10)) +
                                   "tenths_inside";

@@ -132,6 +132,13 @@ struct ReconstructionStatistics {
    * (reaching far across a thin gap, say), moved onto the face at them whose cap
    * reaches least far: the surface keeps its topology. */
   std::size_t recapped_points = 0;
+  /** Exact closings run last with handles allowed (genus 1, 2, 4, then any, each only
+   * while points were still open or on small pieces: regions whose only manifold fills
+   * go through a handle, such as two sheets of overlapping scans touching), and the
+   * regions they closed: the mesh is then closed at a higher genus. 0 where the
+   * closing before them left nothing open. */
+  std::size_t closing_handle_passes = 0;
+  std::size_t closing_handle_regions = 0;
   std::size_t closing_added_triangles = 0;
   std::size_t closing_removed_triangles = 0;
   std::size_t closed_points = 0;     ///< unmatched points made a closed disc by closing

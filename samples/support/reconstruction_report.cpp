@@ -74,6 +74,8 @@ printReconstructionReport(const ReconstructionStatistics& s,
   std::printf("unpinched points: %zu\n", s.unpinched_points);
   std::printf("capped holes: %zu\n", s.capped_holes);
   std::printf("recapped points: %zu\n", s.recapped_points);
+  std::printf("closing handle passes: %zu\n", s.closing_handle_passes);
+  std::printf("closing handle regions: %zu\n", s.closing_handle_regions);
   std::printf("closing bridging triangles: %zu\n", s.closing_bridging_triangles);
   std::printf("closing added triangles: %zu\n", s.closing_added_triangles);
   std::printf("closing removed triangles: %zu\n", s.closing_removed_triangles);
