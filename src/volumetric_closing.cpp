@@ -24,6 +24,11 @@ namespace pcl_ufm {
 
 namespace {
 
+/** VolumeLabeller::frontSides for a triangle that makes no wishes, and for one behind
+ * another layer. */
+constexpr std::int8_t kNoWish = -1;
+constexpr std::int8_t kBehindALayer = -2;
+
 /** A matched triangle's wish for its two tetrahedra, against the squared-size face
  * costs (about 1 for a typical face). */
 constexpr double kMatchedSideWeight = 1000.0;
@@ -88,6 +93,11 @@ class VolumeLabeller {
   template <class Collect>
   std::vector<std::vector<std::uint32_t>>
   inOrder(std::size_t count, Collect collect) const;
+  /** Per band triangle, the side of it in front (0 or 1: the side of the table's
+   * opposite vertex) where it makes the cut wishes; kNoWish where it is no oriented
+   * mesh triangle, kBehindALayer where it lies behind another layer. */
+  std::vector<std::int8_t>
+  frontSides() const;
   void
   buildAndSolve(VolumetricReport& report);
   void
@@ -266,10 +276,50 @@ VolumeLabeller::inOrder(std::size_t count, Collect collect) const
   return collectInOrderedBlocks(count, count >= kParallelItems ? threads_ : 1, collect);
 }
 
+std::vector<std::int8_t>
+VolumeLabeller::frontSides() const
+{
+  const std::int64_t count = static_cast<std::int64_t>(band_triangles_.size());
+  std::vector<std::int8_t> fronts(band_triangles_.size(), kNoWish);
+  // The layer test walks a ray through up to kLayerRaySteps tetrahedra per triangle
+  // (1.1 s of the noisy Igea 1M's closing on one thread): on every thread, each
+  // triangle's answer in its own slot.
+#pragma omp parallel for schedule(dynamic, 4096) num_threads(static_cast<int>(threads_))
+  for (std::int64_t i = 0; i < count; ++i) {
+    const std::uint32_t t = band_triangles_[i];
+    if (!in_mesh_[t] || outward_[t] == 0)
+      continue;
+    // Which side is in front: the one whose opposite vertex the outward normal sees.
+    const std::uint32_t* c = &table_.corners[3 * t];
+    int front = -1;
+    for (int side = 0; side < 2 && front < 0; ++side) {
+      const std::uint32_t d = table_.opposite[2 * t + side];
+      if (d == kNoOppositeVertex)
+        continue;
+      const double o = outward_[t] * orientation(&xyz_[3 * std::size_t(c[0])],
+                                                 &xyz_[3 * std::size_t(c[1])],
+                                                 &xyz_[3 * std::size_t(c[2])],
+                                                 &xyz_[3 * std::size_t(d)]);
+      front = o > 0.0 ? side : 1 - side;
+    }
+    if (front < 0)
+      continue;
+    // Behind another layer (the inner of two overlapping scans), the wishes would make
+    // the cut enclose the space between the layers as a bubble; this triangle makes none,
+    // and the cut follows the outer layer.
+    fronts[i] = liesBehindAnotherLayer(
+                    table_, xyz_, in_mesh_, outward_, t, front, kLayerRayLength * typical_)
+                    ? kBehindALayer
+                    : static_cast<std::int8_t>(front);
+  }
+  return fronts;
+}
+
 void
 VolumeLabeller::buildAndSolve(VolumetricReport& report)
 {
   const std::size_t nodes = node_names_.size();
+  std::vector<std::int8_t> fronts = frontSides();
   MinCut graph(nodes);
   // The graph's edges: the faces off the mesh between two nodes, counted first, as
   // MinCut asks.
@@ -301,30 +351,11 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
       else if (b == kNoCell && a < kBeyond)
         graph.addTerminal(a, cost, 0.0);
     }
-    if (!in_mesh_[t] || outward_[t] == 0)
-      continue;
-    // Which side is in front: the one whose opposite vertex the outward normal sees.
-    int front = -1;
-    for (int side = 0; side < 2 && front < 0; ++side) {
-      const std::uint32_t d = table_.opposite[2 * t + side];
-      if (d == kNoOppositeVertex)
-        continue;
-      const double o = outward_[t] * orientation(&xyz_[3 * std::size_t(c[0])],
-                                                 &xyz_[3 * std::size_t(c[1])],
-                                                 &xyz_[3 * std::size_t(c[2])],
-                                                 &xyz_[3 * std::size_t(d)]);
-      front = o > 0.0 ? side : 1 - side;
-    }
+    const int front = fronts[i];
+    if (front == kBehindALayer)
+      ++report.inner_layer_triangles;
     if (front < 0)
       continue;
-    // Behind another layer (the inner of two overlapping scans), the wishes would make
-    // the cut enclose the space between the layers as a bubble; this triangle makes none,
-    // and the cut follows the outer layer.
-    if (liesBehindAnotherLayer(
-            table_, xyz_, in_mesh_, outward_, t, front, kLayerRayLength * typical_)) {
-      ++report.inner_layer_triangles;
-      continue;
-    }
     const std::uint32_t outer = side_nodes_[2 * i + front];
     const std::uint32_t inner = side_nodes_[2 * i + 1 - front];
     if (outer < kBeyond)
@@ -332,6 +363,7 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
     if (inner < kBeyond)
       graph.addTerminal(inner, 0.0, kMatchedSideWeight);
   }
+  std::vector<std::int8_t>().swap(fronts);
   graph.solve();
   outside_.resize(nodes);
   for (std::uint32_t i = 0; i < nodes; ++i)
