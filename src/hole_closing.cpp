@@ -709,9 +709,9 @@ class RegionSolver {
   /** Whether the chosen triangles close the region as a hole is closed: each piece of
    * the surface that the triangles at the region's points make (fixed and chosen) must
    * have genus 0 (at most ClosingLimits::allowed_genus) unless it is a whole closed
-   * surface, and no piece may be a closed
-   * bubble of chosen triangles only, apart from the fixed surface (unless the region
-   * has no fixed triangle: a small object of its own). A hole is filled by a disc; a
+   * surface, and no piece may be a closed bubble of chosen triangles only, apart from
+   * the fixed surface (unless the region has no fixed triangle: a small object of its
+   * own). A hole is filled by a disc; a
    * tube across it, or a separate bubble, would add what the cloud does not show. When
    * \a cuts is given, each offending piece gets its chosen triangles listed there, as
    * one set not to choose together again. */

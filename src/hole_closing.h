@@ -67,8 +67,8 @@ struct ClosingLimits {
  * the UFM preference (larger M_f, then smaller size) by backtracking; a region without a
  * solution grows by one ring of points and is tried again. Only Delaunay triangles are
  * ever added, so no self-intersection can arise. A region's solution must add no handle
- * (beyond ClosingLimits::allowed_genus) and no separate bubble; a cluster over ClosingLimits::piece_points is closed in
- * pieces.
+ * (beyond ClosingLimits::allowed_genus) and no separate bubble; a cluster over
+ * ClosingLimits::piece_points is closed in pieces.
  *
  * \param in_mesh per triangle, 1 when in the mesh; updated
  * \param progress told the fraction of points scanned for clusters; when it answers

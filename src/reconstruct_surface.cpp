@@ -286,17 +286,8 @@ runPipeline(const PointView& points,
     statistics.recapped_points = report.recapped_points;
     statistics.closing_handle_passes = report.handles.passes;
     statistics.closing_handle_regions = report.handles.regions;
-    statistics.closing_added_triangles = volume.added_triangles + closing.added_triangles +
-                                         report.absorption.added_triangles +
-                                         report.unpinched.added_triangles +
-                                         report.capped.added_triangles +
-                                         report.handles.added_triangles;
-    statistics.closing_removed_triangles = volume.removed_triangles +
-                                           closing.removed_triangles +
-                                           report.crossing_removed +
-                                           report.absorption.removed_triangles +
-                                           report.unpinched.removed_triangles +
-                                           report.handles.removed_triangles;
+    statistics.closing_added_triangles = report.addedTriangles();
+    statistics.closing_removed_triangles = report.removedTriangles();
     statistics.closed_points = closing.closed_points + report.handles.points;
   }
   statistics.seconds.closing = stage.lap();

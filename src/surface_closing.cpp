@@ -58,6 +58,10 @@ closeSurface(const TriangleTable& table,
     report.cancelled = true;
     return report;
   }
+  // The exact closings after the first report the closing as done, while they run.
+  const StageProgress later_passes = [&progress](double) {
+    return progress.report(Stage::closing, 1.0);
+  };
   // A region the exact closing could not solve at any growth has no manifold fill of
   // its own triangles (on the dragon: unsatisfiable even as SAT, with the region grown
   // six rings). The boundary of a set of tetrahedra always closes: such regions go
@@ -68,13 +72,7 @@ closeSurface(const TriangleTable& table,
         closeLargeRegionsByVolume(
             table, xyz, indices, in_mesh, outward, 1, kVolumetricBatchPoints, threads);
     const ClosingReport second =
-        closeHoles(
-            table,
-            indices,
-            in_mesh,
-            ClosingLimits(),
-            [&progress](double) { return progress.report(Stage::closing, 1.0); },
-            threads);
+        closeHoles(table, indices, in_mesh, ClosingLimits(), later_passes, threads);
     report.volumetric_retry_regions += again.regions;
     volume.points += again.points;
     volume.batches += again.batches;
@@ -200,13 +198,8 @@ closeSurface(const TriangleTable& table,
       break;
     ClosingLimits limits;
     limits.allowed_genus = genus;
-    const ClosingReport pass = closeHoles(
-        table,
-        indices,
-        in_mesh,
-        limits,
-        [&progress](double) { return progress.report(Stage::closing, 1.0); },
-        threads);
+    const ClosingReport pass =
+        closeHoles(table, indices, in_mesh, limits, later_passes, threads);
     if (progress.cancelled()) {
       report.cancelled = true;
       return report;
@@ -220,11 +213,7 @@ closeSurface(const TriangleTable& table,
   }
   // Spikes are caps the closing built: with no triangle added, every mesh triangle is
   // matched and there is none to move.
-  const std::size_t added = volume.added_triangles + closing.added_triangles +
-                            report.absorption.added_triangles +
-                            report.unpinched.added_triangles +
-                            report.capped.added_triangles + report.handles.added_triangles;
-  if (added > 0)
+  if (report.addedTriangles() > 0)
     report.recapped_points = recapSpikes(table, xyz, indices, in_mesh, outward);
   return report;
 }

@@ -41,6 +41,21 @@ struct SurfaceClosingReport {
   std::size_t recapped_points = 0;     ///< spikes moved by recapSpikes
   HandlePassReport handles;            ///< regions closed through a handle at last
   bool cancelled = false;              ///< the progress callback said stop
+
+  /** Triangles brought into the mesh, and taken out of it, over all the passes. */
+  std::size_t
+  addedTriangles() const
+  {
+    return volume.added_triangles + exact.added_triangles + absorption.added_triangles +
+           unpinched.added_triangles + capped.added_triangles + handles.added_triangles;
+  }
+  std::size_t
+  removedTriangles() const
+  {
+    return volume.removed_triangles + exact.removed_triangles + crossing_removed +
+           absorption.removed_triangles + unpinched.removed_triangles +
+           handles.removed_triangles;
+  }
 };
 
 /** Retry rounds (volume, exact closing, absorption) after the first absorption, each
