@@ -68,6 +68,7 @@ add_library(pcl_ufm_core OBJECT
   src/triangle_table.cpp
   src/umbrella_builder.cpp
   src/matching_indices.cpp
+  src/nearest_neighbours.cpp
   src/point_normals.cpp
   src/geometric_index.cpp
   src/umbrella_matching.cpp

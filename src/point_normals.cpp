@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "point_normals.h"
 
+#include "nearest_neighbours.h"
+
 #include <Eigen/Eigenvalues>
-#include <flann/flann.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,40 +33,28 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c)
       points[3 * i + c] = static_cast<float>((xyz[3 * i + c] - centre[c]) * scale);
-  const flann::Matrix<float> dataset(points.data(), n, 3);
-  flann::Index<flann::L2_Simple<float>> index(dataset,
-                                               flann::KDTreeSingleIndexParams(15));
-  index.buildIndex();
+  const NearestNeighbours tree(points, threads);
   const int k = static_cast<int>(std::min<std::size_t>(kNormalNeighbours, n));
 
 #pragma omp parallel num_threads(threads == 0 ? 1 : static_cast<int>(threads))
   {
-    std::vector<int> neighbours(k);
-    std::vector<float> distances(k);
-    flann::SearchParams search(flann::FLANN_CHECKS_UNLIMITED);
-    search.cores = 1;
+    std::vector<std::uint32_t> neighbours;
+    std::vector<float> distances;
 #pragma omp for schedule(dynamic, 1024)
-    for (std::int64_t point = 0; point < static_cast<std::int64_t>(n); ++point) {
-      flann::Matrix<float> query(&points[3 * point], 1, 3);
-      flann::Matrix<int> found(neighbours.data(), 1, k);
-      flann::Matrix<float> found_distances(distances.data(), 1, k);
-      std::fill(neighbours.begin(), neighbours.end(), -1);
-      index.knnSearch(query, found, found_distances, k, search);
-      // Only the slots the search filled (it may return fewer than k).
-      const auto valid_end = std::partition(
-          neighbours.begin(), neighbours.end(), [n](int q) {
-            return q >= 0 && static_cast<std::size_t>(q) < n;
-          });
-      const auto valid = static_cast<int>(valid_end - neighbours.begin());
+    for (std::int64_t slot = 0; slot < static_cast<std::int64_t>(n); ++slot) {
+      const std::size_t point = tree.pointInLeafOrder(static_cast<std::size_t>(slot));
+      tree.nearest(&points[3 * point], k, neighbours, distances);
+      const auto valid = static_cast<int>(neighbours.size());
       if (valid < 3)
         continue; // too few to fit a plane: no normal (the index then scores 0)
+      const auto valid_end = neighbours.end();
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (auto q = neighbours.begin(); q != valid_end; ++q)
         mean += Eigen::Vector3d(xyz[3 * *q], xyz[3 * *q + 1], xyz[3 * *q + 2]);
       mean /= valid;
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
       for (auto it = neighbours.begin(); it != valid_end; ++it) {
-        const int q = *it;
+        const std::uint32_t q = *it;
         const Eigen::Vector3d d =
             Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]) - mean;
         covariance += d * d.transpose();

@@ -9,7 +9,7 @@ namespace pcl_ufm {
 constexpr int kNormalNeighbours = 16;
 
 /** Unoriented unit normals (3 floats per point) of a least-squares plane through each
- * point's kNormalNeighbours nearest points (FLANN k-d tree, exact search; PCA of their
+ * point's kNormalNeighbours nearest points (NearestNeighbours, exact; PCA of their
  * covariance). \a xyz holds 3 doubles per point. Deterministic for any thread count. */
 std::vector<float>
 computePointNormals(const std::vector<double>& xyz, unsigned int threads);

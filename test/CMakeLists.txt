@@ -13,6 +13,7 @@ set(PCL_UFM_TESTS
   test_umbrella_builder
   test_matching_indices
   test_triangle_table
+  test_nearest_neighbours
   test_surface_points
   test_gabriel_test
   test_mesh_topology
