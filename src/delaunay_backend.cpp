@@ -10,11 +10,13 @@
 #include <CGAL/spatial_sort.h>
 #ifdef CGAL_LINKED_WITH_TBB
 #include <CGAL/Spatial_lock_grid_3.h>
+#include <tbb/scalable_allocator.h>
 #include <tbb/task_arena.h>
 #endif
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <algorithm>
+#include <numeric>
 #include <new>
 #include <utility>
 
@@ -86,6 +88,13 @@ insertSequentially(const std::vector<double>& xyz,
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
+/** Hands the memory TBB's allocator keeps back to the system when it goes out of scope.
+ * The parallel triangulation's cells and vertices come from that allocator, which keeps
+ * what is freed for itself: at 1M points the later stages' peak grew by 120 MiB. */
+struct AllocatorCleaner {
+  ~AllocatorCleaner() { scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr); }
+};
+
 /** Inserts the points with CGAL's parallel insertion on \a threads threads. The result
  * is the same triangulation as the sequential one: CGAL's symbolic perturbation makes
  * the 3D Delaunay triangulation unique for any insertion order, and everything taken
@@ -109,78 +118,126 @@ insertInParallel(const std::vector<double>& xyz,
 }
 #endif
 
+/** Cells per block of the face extraction: the blocks, not the threads, divide the work,
+ * so the faces come out in the same order for any thread count. */
+constexpr std::size_t kCellsPerBlock = 16384;
+
 /** The dimension of \a triangulation and, when it is 3, each finite face once with the
- * vertices opposite it in its two cells, into \a faces. A walk over the cells, each face
- * taken from the cell of lower address as CGAL's face iterator does (the order of the
- * faces does not matter: the triangle table puts them in a canonical one). */
+ * vertices opposite it in its two cells, into \a faces. Each face is taken from the cell
+ * of lower address, as CGAL's face iterator does (the order of the faces does not
+ * matter: the triangle table puts them in a canonical one). The cells are listed by one
+ * walk, then read on \a threads threads: each block's faces are counted, then written at
+ * their block's offset. */
 template <typename Triangulation>
 void
-extractFaces(const Triangulation& triangulation, DelaunayFaces& faces)
+extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned int threads)
 {
   faces.dimension = triangulation.dimension();
   if (faces.dimension < 3)
     return;
-  // Every cell has four faces, every face two cells: at most twice as many finite faces
-  // as cells (number_of_finite_facets() would walk them all; pages reserved and never
-  // written are never faulted in).
-  const std::size_t facet_count = 2 * triangulation.tds().number_of_cells();
+  using Cell = typename Triangulation::Cell_handle;
+  std::vector<Cell> cells;
+  cells.reserve(triangulation.tds().number_of_cells());
+  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end();
+       ++cell)
+    cells.push_back(static_cast<Cell>(cell));
+  const auto infinite = triangulation.infinite_vertex();
+  // The faces a cell gives, as a bit per facing vertex: once per face, and a face of an
+  // infinite cell is finite only opposite the infinite vertex.
+  const auto ownFaces = [&infinite](const Cell& cell) {
+    int infinite_at = -1;
+    const bool infinite_cell = cell->has_vertex(infinite, infinite_at);
+    unsigned int own = 0;
+    for (int facing = 0; facing < 4; ++facing)
+      if (cell < cell->neighbor(facing) && (!infinite_cell || infinite_at == facing))
+        own |= 1u << facing;
+    return own;
+  };
+  const std::size_t blocks = (cells.size() + kCellsPerBlock - 1) / kCellsPerBlock;
+  std::vector<std::size_t> first_face(blocks + 1, 0);
+  const int workers = static_cast<int>(std::max(1u, threads));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(workers)
+  for (std::int64_t block = 0; block < static_cast<std::int64_t>(blocks); ++block) {
+    const std::size_t end = std::min(cells.size(), (block + 1) * kCellsPerBlock);
+    std::size_t count = 0;
+    for (std::size_t i = block * kCellsPerBlock; i < end; ++i)
+      count += static_cast<std::size_t>(__builtin_popcount(ownFaces(cells[i])));
+    first_face[block + 1] = count;
+  }
+  std::partial_sum(first_face.begin(), first_face.end(), first_face.begin());
   LargeArray<std::uint32_t>& corners = faces.corners;
   LargeArray<std::uint32_t>& opposite = faces.opposite;
-  corners.reserve(3 * facet_count);
-  opposite.reserve(2 * facet_count);
-  const auto infinite = triangulation.infinite_vertex();
+  corners.resize(3 * first_face[blocks]);
+  opposite.resize(2 * first_face[blocks]);
   const auto vertexIndex = [&infinite](const auto& vertex) {
     return vertex == infinite ? kNoOppositeVertex : vertex->info();
   };
-  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end();
-       ++cell) {
-    const auto handle = static_cast<typename Triangulation::Cell_handle>(cell);
-    int infinite_at = -1;
-    const bool infinite_cell = handle->has_vertex(infinite, infinite_at);
-    for (int facing = 0; facing < 4; ++facing) {
-      const auto neighbour = handle->neighbor(facing);
-      // Once per face; a face of an infinite cell is finite only opposite the
-      // infinite vertex.
-      if (!(handle < neighbour) || (infinite_cell && infinite_at != facing))
-        continue;
-      std::uint32_t corner[3];
-      for (int k = 0; k < 3; ++k)
-        corner[k] = handle->vertex(Triangulation::vertex_triple_index(facing, k))->info();
-      std::sort(corner, corner + 3);
-      corners.insert(corners.end(), corner, corner + 3);
-      opposite.push_back(vertexIndex(handle->vertex(facing)));
-      opposite.push_back(vertexIndex(neighbour->vertex(neighbour->index(handle))));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(workers)
+  for (std::int64_t block = 0; block < static_cast<std::int64_t>(blocks); ++block) {
+    const std::size_t end = std::min(cells.size(), (block + 1) * kCellsPerBlock);
+    std::size_t face = first_face[block];
+    for (std::size_t i = block * kCellsPerBlock; i < end; ++i) {
+      const Cell& cell = cells[i];
+      const unsigned int own = ownFaces(cell);
+      for (int facing = 0; facing < 4; ++facing) {
+        if (!(own & (1u << facing)))
+          continue;
+        std::uint32_t* corner = &corners[3 * face];
+        for (int k = 0; k < 3; ++k)
+          corner[k] = cell->vertex(Triangulation::vertex_triple_index(facing, k))->info();
+        std::sort(corner, corner + 3);
+        const Cell neighbour = cell->neighbor(facing);
+        opposite[2 * face] = vertexIndex(cell->vertex(facing));
+        opposite[2 * face + 1] = vertexIndex(neighbour->vertex(neighbour->index(cell)));
+        ++face;
+      }
     }
   }
 }
 
-/** Builds the triangulation, extracts its faces and frees it. Returns false when
- * progress said stop. */
+} // namespace
+
+bool
+insertsInParallel(std::size_t points, unsigned int insertion_threads)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return insertion_threads >= 2 && points >= kParallelInsertionPoints;
+#else
+  (void)points;
+  (void)insertion_threads;
+  return false;
+#endif
+}
+
+namespace {
+
+/** Builds the triangulation on \a insertion_threads, extracts its faces on \a threads
+ * and frees it. Returns false when progress said stop. */
 bool
 triangulateAndExtract(const std::vector<double>& xyz,
                       DelaunayFaces& faces,
+                      unsigned int insertion_threads,
                       unsigned int threads,
                       const StageProgress& progress)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if (threads >= 2 && xyz.size() / 3 >= kParallelInsertionPoints) {
+  if (insertsInParallel(xyz.size() / 3, insertion_threads)) {
     CGAL::Bbox_3 box;
     for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
       box += CGAL::Bbox_3(xyz[i], xyz[i + 1], xyz[i + 2], xyz[i], xyz[i + 1], xyz[i + 2]);
+    const AllocatorCleaner cleaner; // declared first: runs after the triangulation is freed
     LockGrid locks(box, kLockGridCellsPerAxis);
     ParallelDelaunay triangulation(&locks);
-    if (!insertInParallel(xyz, triangulation, threads, progress))
+    if (!insertInParallel(xyz, triangulation, insertion_threads, progress))
       return false;
-    extractFaces(triangulation, faces);
+    extractFaces(triangulation, faces, threads);
     return true;
   }
-#else
-  (void)threads;
 #endif
   Delaunay triangulation;
   if (!insertSequentially(xyz, triangulation, progress))
     return false;
-  extractFaces(triangulation, faces);
+  extractFaces(triangulation, faces, threads);
   return true;
 }
 
@@ -196,7 +253,7 @@ computeDelaunayFaces(const std::vector<double>& xyz,
 {
   faces = DelaunayFaces();
   try {
-    if (!triangulateAndExtract(xyz, faces, insertion_threads, progress)) {
+    if (!triangulateAndExtract(xyz, faces, insertion_threads, threads, progress)) {
       faces = DelaunayFaces();
       faces.cancelled = true;
       return true;

@@ -23,11 +23,17 @@ struct DelaunayFaces {
   bool cancelled = false;             ///< progress said stop: faces are left empty
 };
 
+/** Whether computeDelaunayFaces inserts \a points points in parallel on
+ * \a insertion_threads threads: from 2 threads and 50,000 points, where the library was
+ * built with TBB. */
+bool
+insertsInParallel(std::size_t points, unsigned int insertion_threads);
+
 /** Builds the Delaunay triangulation of \a xyz (3 doubles per point, all finite and
- * distinct) with CGAL's exact predicates, extracts its finite faces, frees it, and
- * tests the faces for the Gabriel property (exactly, across \a threads).
- * The insertion runs on \a insertion_threads: from 2 on (and 50,000 points), CGAL's
- * parallel insertion where the library was built with TBB, giving the same faces.
+ * distinct) with CGAL's exact predicates, extracts its finite faces (across \a threads),
+ * frees it, and tests the faces for the Gabriel property (exactly, across \a threads).
+ * The insertion runs on \a insertion_threads: in parallel where insertsInParallel says
+ * so, giving the same faces.
  * Returns false with \a error set when CGAL fails or memory runs out. A dimension below
  * 3 is not an error here: faces are then left empty and \a faces.dimension tells.
  * \a progress is told the fraction of points inserted; when it answers false the

@@ -169,12 +169,13 @@ runPipeline(const PointView& points,
 
   if (!progress.report(Stage::delaunay, 0.0))
     return cancelled();
-  // The point normals need only the points: with a second thread they are computed
-  // while the Delaunay insertion runs, off the critical path. The insertion gets the
-  // threads left (parallel from 2): at 2 threads the normals' thread beside a sequential
-  // insertion was faster than a parallel insertion followed by the normals on both
-  // (noisy Igea 100k: 0.54 s against 0.64 s for the stage; 1M: 4.8 s against 5.7 s).
-  const bool concurrent_normals = parameters.geometric_index && threads >= 2;
+  // The point normals need only the points. Where the insertion is parallel they are
+  // computed after it, on every thread: at 2 threads that was faster than a sequential
+  // insertion with the normals on a thread beside it (noisy Igea 1M: 0.96 of its wall
+  // time; 100k: the stages up to the geometric index 0.70 s against 0.84 s). Where the
+  // insertion is sequential, they run beside it on a thread of their own.
+  const bool concurrent_normals = parameters.geometric_index && threads >= 2 &&
+                                  !insertsInParallel(usable.size(), threads);
   ConcurrentNormals normals(usable.xyz, threads, concurrent_normals);
   const unsigned int insertion_threads = concurrent_normals ? threads - 1 : threads;
   DelaunayFaces faces;

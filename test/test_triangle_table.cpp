@@ -95,6 +95,51 @@ TEST(DelaunayBackend, ParallelInsertionGivesTheSequentialFaces)
   }
 }
 
+TEST(DelaunayBackend, FacesTheSameOnAnyThreadCount)
+{
+  // The faces are read from the cells in blocks, on one thread or three: the same faces
+  // (their order follows the cells' addresses, which the triangle table hides).
+  const std::vector<double> xyz = randomPoints(30000, 12);
+  pcl_ufm::DelaunayFaces one, three;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, one, error, 1, {}, 1)) << error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, three, error, 3, {}, 1)) << error;
+  EXPECT_TRUE(canonicalFaces(one) == canonicalFaces(three));
+
+  // Each face once, and each finite tetrahedron seen from its four faces; the hull's
+  // faces (an infinite side) meet two at each hull edge.
+  const std::vector<std::array<std::uint32_t, 6>> faces = canonicalFaces(three);
+  EXPECT_TRUE(std::adjacent_find(faces.begin(), faces.end(), [](const auto& a, const auto& b) {
+                return std::equal(a.begin(), a.begin() + 3, b.begin());
+              }) == faces.end());
+  std::vector<std::array<std::uint32_t, 4>> tetrahedra;
+  std::vector<std::array<std::uint32_t, 2>> hull_edges;
+  for (const auto& f : faces)
+    for (int side = 3; side < 5; ++side) {
+      if (f[side] == pcl_ufm::kNoOppositeVertex) {
+        hull_edges.push_back({f[0], f[1]});
+        hull_edges.push_back({f[0], f[2]});
+        hull_edges.push_back({f[1], f[2]});
+        continue;
+      }
+      std::array<std::uint32_t, 4> cell = {f[0], f[1], f[2], f[side]};
+      std::sort(cell.begin(), cell.end());
+      tetrahedra.push_back(cell);
+    }
+  ASSERT_FALSE(hull_edges.empty());
+  std::sort(tetrahedra.begin(), tetrahedra.end());
+  for (std::size_t i = 0; i < tetrahedra.size(); i += 4) {
+    ASSERT_LE(i + 4, tetrahedra.size());
+    EXPECT_TRUE(tetrahedra[i] == tetrahedra[i + 3]);
+    EXPECT_TRUE(i + 4 == tetrahedra.size() || tetrahedra[i + 4] != tetrahedra[i]);
+  }
+  std::sort(hull_edges.begin(), hull_edges.end());
+  for (std::size_t i = 0; i < hull_edges.size(); i += 2) {
+    EXPECT_TRUE(hull_edges[i] == hull_edges[i + 1]);
+    EXPECT_TRUE(i + 2 == hull_edges.size() || hull_edges[i + 2] != hull_edges[i]);
+  }
+}
+
 TEST(TriangleTable, CanonicalAndConsistent)
 {
   const std::vector<double> xyz = randomPoints(500, 7);
@@ -163,11 +208,12 @@ TEST(TriangleTable, EdgesAreNumberedByTheirEndsAndTheSameForAnyThreadCount)
   // Edges (a, b), a < b, in strictly increasing order: each one once.
   for (std::size_t e = 0; e < edges; ++e) {
     EXPECT_LT(table.edge_vertices[2 * e], table.edge_vertices[2 * e + 1]);
-    if (e > 0)
+    if (e > 0) {
       EXPECT_TRUE(std::lexicographical_compare(&table.edge_vertices[2 * e - 2],
                                                &table.edge_vertices[2 * e],
                                                &table.edge_vertices[2 * e],
                                                &table.edge_vertices[2 * e + 2]));
+    }
     EXPECT_LT(table.edge_offsets[e], table.edge_offsets[e + 1]);
   }
   // Every side is on exactly one edge.
