@@ -287,7 +287,6 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
           points.push_back(v);
         }
       }
-  std::sort(points.begin(), points.end());
   std::vector<std::uint8_t> now(points.size());
 #pragma omp parallel for schedule(static, 1024) num_threads(workers)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(points.size()); ++i) {
