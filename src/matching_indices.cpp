@@ -1,25 +1,36 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "matching_indices.h"
 
+#include <algorithm>
+
 namespace pcl_ufm {
 
 void
 MatchingIndices::computeAll(const TriangleTable& table,
-                            const std::vector<std::uint8_t>& in_umbrella)
+                            const std::vector<std::uint8_t>& in_umbrella,
+                            unsigned int threads)
 {
-  const std::size_t triangle_count = table.triangleCount();
-  const std::size_t edge_count = table.edgeCount();
+  const auto triangle_count = static_cast<std::int64_t>(table.triangleCount());
+  const auto edge_count = static_cast<std::int64_t>(table.edgeCount());
   absolute_.assign(triangle_count, 0);
   neighbouring_.assign(triangle_count, 0);
   edge_max_.assign(edge_count, 0);
   edge_max_count_.assign(edge_count, 0);
   edge_second_.assign(edge_count, 0);
-  for (std::size_t t = 0; t < triangle_count; ++t)
-    refreshAbsolute(table, in_umbrella, static_cast<std::uint32_t>(t));
-  for (std::size_t e = 0; e < edge_count; ++e)
-    refreshEdge(table, static_cast<std::uint32_t>(e));
-  for (std::size_t t = 0; t < triangle_count; ++t)
-    refreshNeighbouring(table, static_cast<std::uint32_t>(t));
+  // Each refresh writes only its own entry and reads the level below it.
+  const int workers = static_cast<int>(std::max(1u, threads));
+#pragma omp parallel num_threads(workers)
+  {
+#pragma omp for schedule(static, 8192)
+    for (std::int64_t t = 0; t < triangle_count; ++t)
+      refreshAbsolute(table, in_umbrella, static_cast<std::uint32_t>(t));
+#pragma omp for schedule(static, 8192)
+    for (std::int64_t e = 0; e < edge_count; ++e)
+      refreshEdge(table, static_cast<std::uint32_t>(e));
+#pragma omp for schedule(static, 8192)
+    for (std::int64_t t = 0; t < triangle_count; ++t)
+      refreshNeighbouring(table, static_cast<std::uint32_t>(t));
+  }
 }
 
 bool

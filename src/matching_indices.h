@@ -14,9 +14,11 @@ namespace pcl_ufm {
  * relative index M_f(v) is in_umbrella itself. */
 class MatchingIndices {
  public:
-  /** Computes every index from scratch. */
+  /** Computes every index from scratch, on \a threads threads (the same for any count). */
   void
-  computeAll(const TriangleTable& table, const std::vector<std::uint8_t>& in_umbrella);
+  computeAll(const TriangleTable& table,
+             const std::vector<std::uint8_t>& in_umbrella,
+             unsigned int threads = 1);
 
   /** Absolute index M_f (0..3): how many corners' umbrellas contain triangle t. */
   std::uint8_t

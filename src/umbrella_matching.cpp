@@ -138,13 +138,12 @@ UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
   initial_fallback_points = std::count(outcome.begin(), outcome.end(), 1);
   umbrella_less_points = std::count(outcome.begin(), outcome.end(), 2);
 
-  indices_.computeAll(table_, in_umbrella_);
+  indices_.computeAll(table_, in_umbrella_, threads);
   matched_.assign(n, 0);
-  matched_count_ = 0;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    matched_[v] = isFullyMatched(v) ? 1 : 0;
-    matched_count_ += matched_[v];
-  }
+#pragma omp parallel for schedule(static, 4096) num_threads(threadCount(threads))
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v)
+    matched_[v] = isFullyMatched(static_cast<std::uint32_t>(v)) ? 1 : 0;
+  matched_count_ = static_cast<std::size_t>(std::count(matched_.begin(), matched_.end(), 1));
   matched_per_iteration.assign(1, matched_count_);
   iterations = 0;
   rebuilt_umbrellas = 0;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 namespace {
 
@@ -153,6 +154,38 @@ TEST_F(MatchingIndicesTest, NeighbouringIndexSumsTheOtherTrianglesMaxima)
   }
   // 012 on edge 01 now sees max(013 = 2, 014 = 2) = 2.
   EXPECT_EQ(indices.neighbouring(t012), 3);
+}
+
+TEST(MatchingIndices, TheSameOnAnyThreadCount)
+{
+  // A Delaunay table of 4,000 random points (tens of thousands of triangles, several
+  // chunks per thread) with random umbrella slots: every index, on 1 and on 3 threads,
+  // and each triangle's absolute index the count of its picked corners.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> xyz(3 * 4000);
+  for (double& c : xyz)
+    c = unit(random);
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+  TriangleTable table;
+  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  ASSERT_GT(table.triangleCount(), 3u * 8192u);
+  std::vector<std::uint8_t> in_umbrella(table.vertex_triangles.size());
+  std::bernoulli_distribution picked(0.4);
+  for (std::uint8_t& slot : in_umbrella)
+    slot = picked(random) ? 1 : 0;
+  pcl_ufm::MatchingIndices one, three;
+  one.computeAll(table, in_umbrella, 1);
+  three.computeAll(table, in_umbrella, 3);
+  for (std::uint32_t t = 0; t < table.triangleCount(); ++t) {
+    const std::uint32_t* slot = &table.triangle_slots[3 * t];
+    ASSERT_EQ(one.absolute(t),
+              in_umbrella[slot[0]] + in_umbrella[slot[1]] + in_umbrella[slot[2]]);
+    ASSERT_EQ(one.absolute(t), three.absolute(t)) << t;
+    ASSERT_EQ(one.neighbouring(t), three.neighbouring(t)) << t;
+  }
 }
 
 } // namespace
