@@ -10,6 +10,7 @@
 #include <CGAL/spatial_sort.h>
 #ifdef CGAL_LINKED_WITH_TBB
 #include <CGAL/Spatial_lock_grid_3.h>
+#include <tbb/info.h>
 #include <tbb/scalable_allocator.h>
 #include <tbb/task_arena.h>
 #endif
@@ -110,7 +111,9 @@ insertInParallel(const std::vector<double>& xyz,
   if (progress && !progress(0.0))
     return false;
   const std::vector<PointWithIndex> points = pointsWithIndices(xyz);
-  tbb::task_arena arena(static_cast<int>(threads));
+  // No more than TBB can have: it warns on stderr for each request beyond its limit (the
+  // cores), and the triangulation is the same on any number.
+  tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::info::default_concurrency()));
   arena.execute([&] { triangulation.insert(points.begin(), points.end()); });
   if (progress && !progress(1.0))
     return false;

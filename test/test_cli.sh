@@ -27,6 +27,16 @@ check "report: genus 1" grep -qx "genus: 1" report.txt
 check "report: 8000 triangles" grep -qx "triangles: 8000" report.txt
 check "mesh file written" test -s mesh.ply
 
+# More threads than cores: the same mesh, and nothing on stderr (TBB warns for each
+# request beyond its limit). 60,000 points: the Delaunay insertion is then parallel.
+"$UFM_GENERATE" large.xyz -shape sphere -points 60000 -seed 3 > /dev/null
+"$UFM_RECONSTRUCT" large.xyz large_1.off -threads 1 -quality 0 -q > /dev/null 2> large_1.txt
+"$UFM_RECONSTRUCT" large.xyz large_many.off -threads 64 -quality 0 -q > /dev/null \
+  2> large_many.txt
+check "64 threads: exits 0" test $? -eq 0
+check "64 threads: the mesh of 1 thread" cmp -s large_1.off large_many.off
+check "64 threads: nothing on stderr" test ! -s large_many.txt
+
 for ext in obj vtk stl off; do
   "$UFM_RECONSTRUCT" cloud.xyz "mesh.$ext" -threads 1 > /dev/null 2>&1
   check "writes .$ext" test $? -eq 0 -a -s "mesh.$ext"
