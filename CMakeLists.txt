@@ -49,8 +49,6 @@ else()
 endif()
 find_package(CGAL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-# FLANN (the point normals' k-d tree) is used through its headers only.
-find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_package(OpenMP)
 # TBB (Debian libtbb-dev, which libpcl-dev pulls in) lets CGAL insert the Delaunay
 # points in parallel; without it the insertion is sequential, with the same result.
@@ -99,7 +97,6 @@ target_include_directories(pcl_ufm_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(pcl_ufm_core PRIVATE ${PCL_UFM_WARNINGS})
 target_compile_definitions(pcl_ufm_core PRIVATE PCL_UFM_BUILDING_LIBRARY)
-target_include_directories(pcl_ufm_core SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
 # CaDiCaL (MIT; Debian libcadical-dev) solves the closing regions too large for the
 # backtracking search. Optional: without it those regions stay open.
 find_path(CADICAL_INCLUDE_DIR cadical.hpp)

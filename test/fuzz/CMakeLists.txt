@@ -30,9 +30,6 @@ list(REMOVE_ITEM PCL_UFM_CORE_SOURCES ${PCL_UFM_ROOT}/src/umbrella_facet_matchin
 
 find_package(CGAL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
-# FLANN's header-only index still calls LZ4 (its serialization code).
-find_library(PCL_UFM_FUZZ_LZ4_LIBRARY lz4 REQUIRED)
 # OpenMP only where clang finds its runtime (libomp); the code has #pragma omp only, so
 # without it the fuzzer is serial.
 find_package(OpenMP COMPONENTS CXX)
@@ -40,10 +37,8 @@ find_package(OpenMP COMPONENTS CXX)
 add_executable(fuzz_reconstruct fuzz_reconstruct.cpp ${PCL_UFM_CORE_SOURCES})
 target_include_directories(fuzz_reconstruct PRIVATE
   ${PCL_UFM_ROOT}/include ${PCL_UFM_ROOT}/src)
-target_include_directories(fuzz_reconstruct SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
 target_compile_definitions(fuzz_reconstruct PRIVATE PCL_UFM_BUILDING_LIBRARY)
-target_link_libraries(fuzz_reconstruct PRIVATE CGAL::CGAL Eigen3::Eigen
-  ${PCL_UFM_FUZZ_LZ4_LIBRARY})
+target_link_libraries(fuzz_reconstruct PRIVATE CGAL::CGAL Eigen3::Eigen)
 # The same optional SAT solver as the library (closing of large regions).
 find_path(PCL_UFM_FUZZ_CADICAL_INCLUDE_DIR cadical.hpp)
 find_library(PCL_UFM_FUZZ_CADICAL_LIBRARY cadical)
