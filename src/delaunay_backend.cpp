@@ -129,8 +129,8 @@ constexpr std::size_t kCellsPerBlock = 16384;
  * vertices opposite it in its two cells, into \a faces. Each face is taken from the cell
  * of lower address, as CGAL's face iterator does (the order of the faces does not
  * matter: the triangle table puts them in a canonical one). The cells are listed by one
- * walk, then read on \a threads threads: each block's faces are counted, then written at
- * their block's offset. */
+ * walk, then read on \a threads threads: each block's faces are found and counted, then
+ * written at their block's offset. */
 template <typename Triangulation>
 void
 extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned int threads)
@@ -150,21 +150,24 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned 
   const auto ownFaces = [&infinite](const Cell& cell) {
     int infinite_at = -1;
     const bool infinite_cell = cell->has_vertex(infinite, infinite_at);
-    unsigned int own = 0;
+    std::uint8_t faces_given = 0;
     for (int facing = 0; facing < 4; ++facing)
       if (cell < cell->neighbor(facing) && (!infinite_cell || infinite_at == facing))
-        own |= 1u << facing;
-    return own;
+        faces_given |= static_cast<std::uint8_t>(1u << facing);
+    return faces_given;
   };
   const std::size_t blocks = (cells.size() + kCellsPerBlock - 1) / kCellsPerBlock;
   std::vector<std::size_t> first_face(blocks + 1, 0);
+  std::vector<std::uint8_t> own(cells.size());
   const int workers = static_cast<int>(std::max(1u, threads));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(workers)
   for (std::int64_t block = 0; block < static_cast<std::int64_t>(blocks); ++block) {
     const std::size_t end = std::min(cells.size(), (block + 1) * kCellsPerBlock);
     std::size_t count = 0;
-    for (std::size_t i = block * kCellsPerBlock; i < end; ++i)
-      count += static_cast<std::size_t>(__builtin_popcount(ownFaces(cells[i])));
+    for (std::size_t i = block * kCellsPerBlock; i < end; ++i) {
+      own[i] = ownFaces(cells[i]);
+      count += static_cast<std::size_t>(__builtin_popcount(own[i]));
+    }
     first_face[block + 1] = count;
   }
   std::partial_sum(first_face.begin(), first_face.end(), first_face.begin());
@@ -181,9 +184,8 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned 
     std::size_t face = first_face[block];
     for (std::size_t i = block * kCellsPerBlock; i < end; ++i) {
       const Cell& cell = cells[i];
-      const unsigned int own = ownFaces(cell);
       for (int facing = 0; facing < 4; ++facing) {
-        if (!(own & (1u << facing)))
+        if (!(own[i] & (1u << facing)))
           continue;
         std::uint32_t* corner = &corners[3 * face];
         for (int k = 0; k < 3; ++k)

@@ -84,13 +84,6 @@ NearestNeighbours::NearestNeighbours(std::vector<float> points, unsigned int thr
     order_[i] = i;
   if (n == 0)
     return;
-  for (int axis = 0; axis < 3; ++axis) {
-    box_low_[axis] = box_high_[axis] = points[axis];
-    for (std::uint32_t i = 1; i < n; ++i) {
-      box_low_[axis] = std::min(box_low_[axis], points[3 * i + axis]);
-      box_high_[axis] = std::max(box_high_[axis], points[3 * i + axis]);
-    }
-  }
   nodes_.resize(subtreeNodes(n));
   const int workers = static_cast<int>(std::max(1u, threads));
 #pragma omp parallel num_threads(workers)
@@ -196,12 +189,8 @@ NearestNeighbours::nearest(const float* query,
   distances.resize(wanted);
   if (wanted == 0)
     return;
-  float offsets[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    const float below = box_low_[axis] - query[axis], above = query[axis] - box_high_[axis];
-    const float outside = std::max({below, above, 0.0f});
-    offsets[axis] = outside * outside;
-  }
+  // Per axis, how far the query is known to be from the node's box: nothing yet.
+  float offsets[3] = {0.0f, 0.0f, 0.0f};
   Best best{wanted, 0, indices.data(), distances.data()};
   search(0, query, offsets, best);
 }

@@ -33,6 +33,12 @@ class NearestNeighbours {
   {
     return order_[slot];
   }
+  /** Its 3 coordinates, as the tree holds them. */
+  const float*
+  coordinatesInLeafOrder(std::size_t slot) const
+  {
+    return &leaf_points_[3 * slot];
+  }
 
   std::size_t
   size() const
@@ -63,7 +69,6 @@ class NearestNeighbours {
   std::vector<float> leaf_points_;    ///< 3 floats per point, in leaf order
   std::vector<std::uint32_t> order_;  ///< per leaf slot: the point's index
   std::vector<Node> nodes_;           ///< nodes_[0] the root
-  float box_low_[3] = {0.0f, 0.0f, 0.0f}, box_high_[3] = {0.0f, 0.0f, 0.0f};
 };
 
 } // namespace pcl_ufm

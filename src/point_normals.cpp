@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace pcl_ufm {
 
@@ -33,7 +34,7 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c)
       points[3 * i + c] = static_cast<float>((xyz[3 * i + c] - centre[c]) * scale);
-  const NearestNeighbours tree(points, threads);
+  const NearestNeighbours tree(std::move(points), threads);
   const int k = static_cast<int>(std::min<std::size_t>(kNormalNeighbours, n));
 
 #pragma omp parallel num_threads(threads == 0 ? 1 : static_cast<int>(threads))
@@ -43,18 +44,18 @@ computePointNormals(const std::vector<double>& xyz, unsigned int threads)
 #pragma omp for schedule(dynamic, 1024)
     for (std::int64_t slot = 0; slot < static_cast<std::int64_t>(n); ++slot) {
       const std::size_t point = tree.pointInLeafOrder(static_cast<std::size_t>(slot));
-      tree.nearest(&points[3 * point], k, neighbours, distances);
-      const auto valid = static_cast<int>(neighbours.size());
-      if (valid < 3)
+      tree.nearest(tree.coordinatesInLeafOrder(static_cast<std::size_t>(slot)),
+                   k,
+                   neighbours,
+                   distances);
+      if (neighbours.size() < 3)
         continue; // too few to fit a plane: no normal (the index then scores 0)
-      const auto valid_end = neighbours.end();
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (auto q = neighbours.begin(); q != valid_end; ++q)
-        mean += Eigen::Vector3d(xyz[3 * *q], xyz[3 * *q + 1], xyz[3 * *q + 2]);
-      mean /= valid;
+      for (const std::uint32_t q : neighbours)
+        mean += Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]);
+      mean /= static_cast<double>(neighbours.size());
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-      for (auto it = neighbours.begin(); it != valid_end; ++it) {
-        const std::uint32_t q = *it;
+      for (const std::uint32_t q : neighbours) {
         const Eigen::Vector3d d =
             Eigen::Vector3d(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]) - mean;
         covariance += d * d.transpose();
