@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <numeric>
 
 namespace pcl_ufm {
 
@@ -57,55 +55,38 @@ collectUsablePoints(const PointView& points,
       ++usable.skipped_points;
   }
 
-  // Exact duplicates: CGAL keeps one index for them, whichever it visits last, so merge
-  // them here into the lowest input index. Sorting by (x, y, z, index) puts each group
-  // together with its lowest index first.
-  auto less_point = [&](std::uint32_t a, std::uint32_t b) {
-    const float* pa = pointAt(points, a);
-    const float* pb = pointAt(points, b);
-    for (int c = 0; c < 3; ++c)
-      if (pa[c] != pb[c])
-        return pa[c] < pb[c];
-    return a < b;
-  };
-  std::vector<std::uint32_t> by_position = finite;
-  std::sort(by_position.begin(), by_position.end(), less_point);
-  std::vector<char> is_duplicate_of_earlier(points.count, 0);
-  for (std::size_t k = 1; k < by_position.size(); ++k) {
-    const float* prev = pointAt(points, by_position[k - 1]);
-    const float* cur = pointAt(points, by_position[k]);
-    // == on floats: -0.0f and 0.0f are the same point, as CGAL sees them.
-    if (prev[0] == cur[0] && prev[1] == cur[1] && prev[2] == cur[2])
-      is_duplicate_of_earlier[by_position[k]] = 1;
-  }
-  by_position.clear();
-  by_position.shrink_to_fit();
-
-  usable.source_index.reserve(finite.size());
-  for (const std::uint32_t index : finite) {
-    if (is_duplicate_of_earlier[index])
-      ++usable.merged_points;
-    else
-      usable.source_index.push_back(index);
-  }
-  std::vector<double> xyz(3 * usable.source_index.size());
-  for (std::size_t i = 0; i < usable.source_index.size(); ++i) {
-    const float* p = pointAt(points, usable.source_index[i]);
-    xyz[3 * i + 0] = p[0];
-    xyz[3 * i + 1] = p[1];
-    xyz[3 * i + 2] = p[2];
-  }
   // The algorithm numbers the points along a Morton curve: neighbours in space are
   // near in every per-point and per-triangle array (a quarter of the time at 300k
   // points, in cache misses), and every tie-break by number, so the mesh, depends on
   // the positions alone, not on the order of the cloud.
-  const std::vector<std::uint32_t> order = mortonOrder(xyz);
-  std::vector<std::uint32_t> source_index(order.size());
-  usable.xyz.resize(xyz.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    source_index[i] = usable.source_index[order[i]];
+  // Exact duplicates: CGAL keeps one index for them, whichever it visits last, so merge
+  // them here into the lowest input index. The curve puts equal points together,
+  // lowest position first: with the finite points in ascending input index, that is
+  // the lowest input index.
+  if (!std::is_sorted(finite.begin(), finite.end()))
+    std::sort(finite.begin(), finite.end());
+  std::vector<double> xyz(3 * finite.size());
+  for (std::size_t i = 0; i < finite.size(); ++i) {
+    const float* p = pointAt(points, finite[i]);
     for (int c = 0; c < 3; ++c)
-      usable.xyz[3 * i + c] = xyz[3 * order[i] + c];
+      xyz[3 * i + c] = p[c];
+  }
+  const std::vector<std::uint32_t> order = mortonOrder(xyz);
+  std::vector<std::uint32_t> source_index;
+  source_index.reserve(order.size());
+  usable.xyz.reserve(xyz.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double* p = &xyz[3 * std::size_t(order[k])];
+    // == on the coordinates: -0.0f and 0.0f are the same point, as CGAL sees them.
+    if (k > 0) {
+      const double* q = &xyz[3 * std::size_t(order[k - 1])];
+      if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) {
+        ++usable.merged_points;
+        continue;
+      }
+    }
+    source_index.push_back(finite[order[k]]);
+    usable.xyz.insert(usable.xyz.end(), p, p + 3);
   }
   usable.source_index.swap(source_index);
   return true;

@@ -148,6 +148,38 @@ TEST(BadInput, NonFinitePointsAreSkippedAndDuplicatesMerged)
       EXPECT_LT(v, 3000u);
 }
 
+TEST(BadInput, DuplicatesMergeIntoTheLowestIndexInAnyIndexOrder)
+{
+  std::vector<float> xyz = t::sampleCoordinates(Shape::ellipsoid, 3000, 0.0, 23);
+  xyz[3 * 40] = 0.0f;
+  // Duplicates of points 10 and 20, and of point 40 with -0 for its 0.
+  xyz.insert(xyz.end(), {xyz[30], xyz[31], xyz[32], xyz[60], xyz[61], xyz[62]});
+  xyz.insert(xyz.end(), {-0.0f, xyz[121], xyz[122]});
+  const auto cloud = cloudOf(xyz);
+  pcl::PolygonMesh plain;
+  const auto plain_statistics = run(cloud, plain);
+  ASSERT_FALSE(plain_statistics.failed()) << plain_statistics.failure_message;
+  EXPECT_EQ(plain_statistics.merged_points, 3u);
+  // The same points through indices, highest first: the duplicates come first there.
+  pcl::IndicesPtr descending(new pcl::Indices);
+  for (int i = static_cast<int>(cloud->size()) - 1; i >= 0; --i)
+    descending->push_back(i);
+  pcl::UmbrellaFacetMatching<pcl::PointXYZ> ufm;
+  ufm.setInputCloud(cloud);
+  ufm.setIndices(descending);
+  pcl::PolygonMesh indexed;
+  ufm.reconstruct(indexed);
+  ASSERT_FALSE(ufm.getStatistics().failed()) << ufm.getStatistics().failure_message;
+  EXPECT_EQ(ufm.getStatistics().merged_points, 3u);
+  ASSERT_EQ(indexed.polygons.size(), plain.polygons.size());
+  ASSERT_FALSE(plain.polygons.empty());
+  for (std::size_t i = 0; i < plain.polygons.size(); ++i) {
+    EXPECT_EQ(indexed.polygons[i].vertices, plain.polygons[i].vertices);
+    for (const auto v : plain.polygons[i].vertices)
+      EXPECT_LT(v, 3000u);
+  }
+}
+
 TEST(BadInput, HugeCoordinatesStillMesh)
 {
   std::vector<float> xyz = t::sampleCoordinates(Shape::ellipsoid, 2000, 0.0, 22);
