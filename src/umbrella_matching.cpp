@@ -25,6 +25,16 @@ constexpr std::size_t kParallelRebuildPoints = 2048;
 /** Fewer changed points than this are propagated on one thread. */
 constexpr std::size_t kParallelPropagatePoints = 1024;
 
+/** Sets \a bit of \a mark, atomically; true when this call set it (the first to
+ * claim it). */
+bool
+claim(std::uint8_t& mark, std::uint8_t bit)
+{
+  if (__atomic_load_n(&mark, __ATOMIC_RELAXED) & bit)
+    return false;
+  return !(__atomic_fetch_or(&mark, bit, __ATOMIC_RELAXED) & bit);
+}
+
 /** A candidate triangle with its place in the removal queue. */
 struct QueueEntry {
   std::uint64_t key;      ///< the four levels, packed; smaller is removed first
@@ -209,9 +219,10 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
                             bool independent,
                             unsigned int threads)
 {
-  // Every step refreshes entries that no other item of the same step writes, and every
-  // list is deduplicated by marks before it is worked on in parallel: the indices, and
-  // the sorted result, are those of a serial pass in any order.
+  // Every step refreshes entries that no other item of the same step writes. Every
+  // list is deduplicated by marks claimed atomically: each entry is listed once, by
+  // whichever block claims it first, so the lists hold the entries of a serial pass in
+  // an order that may vary, and no step depends on that order.
   const int workers =
       changed_points.size() >= kParallelPropagatePoints ? threadCount(threads) : 1;
   if (edge_mark_.empty()) {
@@ -235,16 +246,15 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
       }));
 
   // Their edges' maxima.
-  std::vector<std::uint32_t> edges;
-  edges.reserve(3 * changed_triangles.size());
-  for (const std::uint32_t t : changed_triangles)
-    for (int j = 0; j < 3; ++j) {
-      const std::uint32_t e = table_.triangle_edges[3 * t + j];
-      if (!edge_mark_[e]) {
-        edge_mark_[e] = 1;
-        edges.push_back(e);
-      }
-    }
+  const std::vector<std::uint32_t> edges = joinBlocks(collectInOrderedBlocks(
+      changed_triangles.size(), workers,
+      [this, &changed_triangles](std::size_t i, std::vector<std::uint32_t>& out) {
+        for (int j = 0; j < 3; ++j) {
+          const std::uint32_t e = table_.triangle_edges[3 * changed_triangles[i] + j];
+          if (claim(edge_mark_[e], 1))
+            out.push_back(e);
+        }
+      }));
 #pragma omp parallel for schedule(static, 4096) num_threads(workers)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(edges.size()); ++i) {
     indices_.refreshEdge(table_, edges[i]);
@@ -254,17 +264,18 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
   // The neighbouring index of every triangle on those edges (each once); a triangle
   // whose absolute index changed counts as changed whatever its neighbouring index.
   constexpr std::uint8_t kListed = 1, kAbsoluteChanged = 2;
-  std::vector<std::uint32_t> triangles;
-  for (const std::uint32_t t : changed_triangles)
-    triangle_mark_[t] = kAbsoluteChanged;
-  for (const std::uint32_t e : edges)
-    for (std::uint32_t i = table_.edge_offsets[e]; i < table_.edge_offsets[e + 1]; ++i) {
-      const std::uint32_t t = table_.edge_triangles[i];
-      if (triangle_mark_[t] & kListed)
-        continue;
-      triangle_mark_[t] |= kListed;
-      triangles.push_back(t);
-    }
+#pragma omp parallel for schedule(static, 4096) num_threads(workers)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(changed_triangles.size()); ++i)
+    triangle_mark_[changed_triangles[i]] = kAbsoluteChanged;
+  const std::vector<std::uint32_t> triangles = joinBlocks(collectInOrderedBlocks(
+      edges.size(), workers, [this, &edges](std::size_t i, std::vector<std::uint32_t>& out) {
+        const std::uint32_t e = edges[i];
+        for (std::uint32_t k = table_.edge_offsets[e]; k < table_.edge_offsets[e + 1]; ++k) {
+          const std::uint32_t t = table_.edge_triangles[k];
+          if (claim(triangle_mark_[t], kListed))
+            out.push_back(t);
+        }
+      }));
   std::vector<std::uint8_t> input_changed(triangles.size());
 #pragma omp parallel for schedule(static, 4096) num_threads(workers)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(triangles.size()); ++i) {
@@ -276,16 +287,17 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
 
   // Points that see a changed index: their matched state may change, and if unmatched
   // their removal queue did.
-  std::vector<std::uint32_t> points;
-  for (std::size_t i = 0; i < triangles.size(); ++i)
-    if (input_changed[i])
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t v = table_.corners[3 * triangles[i] + k];
-        if (!point_mark_[v]) {
-          point_mark_[v] = 1;
-          points.push_back(v);
+  const std::vector<std::uint32_t> points = joinBlocks(collectInOrderedBlocks(
+      triangles.size(), workers,
+      [this, &triangles, &input_changed](std::size_t i, std::vector<std::uint32_t>& out) {
+        if (!input_changed[i])
+          return;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = table_.corners[3 * triangles[i] + k];
+          if (claim(point_mark_[v], 1))
+            out.push_back(v);
         }
-      }
+      }));
   std::vector<std::uint8_t> now(points.size());
 #pragma omp parallel for schedule(static, 1024) num_threads(workers)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(points.size()); ++i) {

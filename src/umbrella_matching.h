@@ -97,10 +97,11 @@ class UmbrellaMatching {
   std::vector<std::uint32_t>
   rebuild(const std::vector<std::uint32_t>& points, unsigned int threads);
   /** Brings the indices up to date after \a changed_points changed their umbrellas and
-   * returns the unmatched points whose inputs changed (the next ones to rebuild), in the
-   * order of the changed triangles (iterate sorts what it gathers). \a independent: no
-   * two of the points share a triangle (one colour class), so that their triangles can
-   * be refreshed in parallel. The result does not depend on the thread count. */
+   * returns the unmatched points whose inputs changed (the next ones to rebuild), each
+   * once, in an order that may vary from run to run (iterate sorts what it gathers).
+   * \a independent: no two of the points share a triangle (one colour class), so that
+   * their triangles can be refreshed in parallel. The indices, and the set returned, do
+   * not depend on the thread count. */
   std::vector<std::uint32_t>
   propagate(const std::vector<std::uint32_t>& changed_points,
             bool independent,

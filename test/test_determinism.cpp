@@ -91,6 +91,27 @@ TEST(Determinism, PaperScheduleToo)
   EXPECT_EQ(a, b);
 }
 
+TEST(Determinism, IterationsOnSeveralThreadsAtScale)
+{
+  // 60,000 noisy points: the first iterations' colour classes have thousands of points,
+  // enough for the umbrellas to be rebuilt and the indices propagated on every thread
+  // (the touched edges, triangles and points are then listed in any order).
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::bumpy_sphere, 60000, 0.30, 6);
+  std::vector<std::vector<pcl_ufm::Triangle>> meshes;
+  std::vector<pcl_ufm::ReconstructionStatistics> statistics(2);
+  const unsigned int threads[2] = {1, 3};
+  for (int run = 0; run < 2; ++run) {
+    pcl_ufm::Parameters parameters;
+    parameters.number_of_threads = threads[run];
+    meshes.push_back(t::reconstruct(xyz, parameters, statistics[run]));
+    ASSERT_FALSE(statistics[run].failed());
+  }
+  EXPECT_GT(statistics[0].rebuilt_umbrellas, 20000u);
+  EXPECT_EQ(meshes[1], meshes[0]);
+  EXPECT_EQ(statistics[1].matched_per_iteration, statistics[0].matched_per_iteration);
+  EXPECT_EQ(statistics[1].rebuilt_umbrellas, statistics[0].rebuilt_umbrellas);
+}
+
 /** The mesh of \a xyz, against the mesh of the same points in another order: the
  * points are numbered along a space-filling curve by position alone, so every choice,
  * and so the mesh (mapped back to the input's indices), is the same. */
