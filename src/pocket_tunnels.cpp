@@ -15,7 +15,7 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 /** Components of equal labels over the nodes' faces, numbered in the order of their
  * lowest node. */
 struct LabelComponents {
-  std::vector<std::uint32_t> of;      ///< per node
+  LargeArray<std::uint32_t> of;       ///< per node (huge pages: fresh at every batch)
   std::vector<std::uint32_t> size;    ///< per component
   std::vector<std::uint8_t> label;    ///< per component
   std::vector<std::uint8_t> anchored; ///< per component: not a pocket
@@ -81,7 +81,7 @@ labelComponents(const FaceNeighbours& across, const std::vector<std::uint8_t>& o
  * label. */
 std::vector<std::uint8_t>
 pinchedPockets(const LabelComponents& c,
-               const std::vector<std::uint32_t>& node_corners,
+               const LargeArray<std::uint32_t>& node_corners,
                const std::vector<std::uint8_t>& outside)
 {
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
@@ -125,8 +125,8 @@ pinchedPockets(const LabelComponents& c,
 } // namespace
 
 PocketReport
-tunnelPockets(const std::vector<std::uint32_t>& side_nodes,
-              const std::vector<std::uint32_t>& node_corners,
+tunnelPockets(const FaceNeighbours& across,
+              const LargeArray<std::uint32_t>& node_corners,
               std::vector<std::uint8_t>& outside,
               std::size_t max_length)
 {
@@ -134,10 +134,10 @@ tunnelPockets(const std::vector<std::uint32_t>& side_nodes,
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
   if (nodes == 0)
     return report;
-  const FaceNeighbours across(side_nodes, nodes);
   LabelComponents c = labelComponents(across, outside);
   const std::vector<std::uint8_t> pinched = pinchedPockets(c, node_corners, outside);
-  std::vector<std::uint32_t> parent(nodes, kNone), queue;
+  LargeArray<std::uint32_t> parent(nodes, kNone);
+  std::vector<std::uint32_t> queue;
   for (std::uint32_t id = 0; id < c.size.size(); ++id) {
     if (c.anchored[id])
       continue;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "volume_nodes.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,13 +32,13 @@ constexpr std::size_t kPocketTunnelLength = 6;
  *   relabelling the fewest tetrahedra between them (a tunnel of at most \a max_length,
  *   breadth first), so that its points join the surface around it; beyond that it is
  *   left as it is.
- * \a side_nodes gives the nodes on the two sides of each face (volume_nodes.h),
+ * \a across gives each node's neighbours across its faces (volume_nodes.h),
  * \a node_corners the four corners of each node, \a outside the label per node (1:
  * outside). Deterministic: pockets in the order of their lowest node, the search in
  * the order of the faces. */
 PocketReport
-tunnelPockets(const std::vector<std::uint32_t>& side_nodes,
-              const std::vector<std::uint32_t>& node_corners,
+tunnelPockets(const FaceNeighbours& across,
+              const LargeArray<std::uint32_t>& node_corners,
               std::vector<std::uint8_t>& outside,
               std::size_t max_length = kPocketTunnelLength);
 

@@ -110,25 +110,26 @@ dentToEveryPoint(const TriangleTable& table,
                  const std::vector<std::uint8_t>& large,
                  const std::vector<std::uint32_t>& band_triangles,
                  const std::vector<std::uint32_t>& side_nodes,
+                 const FaceNeighbours& across,
                  const LargeArray<std::uint32_t>& node,
                  const std::vector<std::uint32_t>& node_names,
                  std::vector<std::uint8_t>& outside)
 {
   const std::size_t nodes = outside.size();
-  const FaceNeighbours across(side_nodes, nodes);
   const Labels labels(table, node, node_names, outside);
   // Band triangles at each large point.
   const std::uint32_t n = table.vertex_count;
-  std::vector<std::uint32_t> offsets(n + 1, 0);
+  // Huge pages for the arrays over the points and the band: fresh at every batch.
+  LargeArray<std::uint32_t> offsets(n + 1, 0);
   for (const std::uint32_t t : band_triangles)
     for (int k = 0; k < 3; ++k)
       if (large[table.corners[3 * t + k]])
         ++offsets[table.corners[3 * t + k] + 1];
   for (std::uint32_t v = 0; v < n; ++v)
     offsets[v + 1] += offsets[v];
-  std::vector<std::uint32_t> at(offsets[n]);
+  LargeArray<std::uint32_t> at(offsets[n]);
   {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    LargeArray<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::uint32_t i = 0; i < band_triangles.size(); ++i)
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t v = table.corners[3 * band_triangles[i] + k];
@@ -143,7 +144,7 @@ dentToEveryPoint(const TriangleTable& table,
     return count;
   };
   std::vector<std::uint32_t> cells, queue, flipped;
-  std::vector<std::uint32_t> parent(nodes, kNoCell);
+  LargeArray<std::uint32_t> parent(nodes, kNoCell);
   std::size_t reached = 0;
   for (std::uint32_t v = 0; v < n; ++v) {
     if (!large[v])

@@ -3,6 +3,7 @@
 
 #include "large_array.h"
 #include "triangle_table.h"
+#include "volume_nodes.h"
 
 #include <cstdint>
 #include <vector>
@@ -26,12 +27,14 @@ constexpr int kDentPaths = 16;
  *   such path is taken, at most kDentPaths tried.
  * Points with none stay off. Returns how many points a path reached. The nodes are the labelled tetrahedra: \a node per
  * tetrahedron name (or kNoCell), \a node_names the inverse, \a side_nodes the two sides
- * of each of \a band_triangles (volume_nodes.h), \a outside the label per node. */
+ * of each of \a band_triangles (volume_nodes.h), \a across the nodes' neighbours
+ * across those faces, \a outside the label per node. */
 std::size_t
 dentToEveryPoint(const TriangleTable& table,
                  const std::vector<std::uint8_t>& large,
                  const std::vector<std::uint32_t>& band_triangles,
                  const std::vector<std::uint32_t>& side_nodes,
+                 const FaceNeighbours& across,
                  const LargeArray<std::uint32_t>& node,
                  const std::vector<std::uint32_t>& node_names,
                  std::vector<std::uint8_t>& outside);

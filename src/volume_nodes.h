@@ -2,6 +2,7 @@
 #pragma once
 
 #include "delaunay_cells.h"
+#include "large_array.h"
 
 #include <cstdint>
 #include <vector>
@@ -40,8 +41,9 @@ class FaceNeighbours {
   }
 
  private:
-  std::vector<std::uint32_t> across_;
-  std::vector<std::uint8_t> count_;
+  // Huge pages: tens of MB per batch of the volume's closing, fresh each time.
+  LargeArray<std::uint32_t> across_;
+  LargeArray<std::uint8_t> count_;
 };
 
 } // namespace pcl_ufm

@@ -87,11 +87,12 @@ class VolumeLabeller {
   void
   collectBand();
   void
-  collectBandFaces(std::uint32_t v, std::vector<std::uint32_t>& out) const;
+  collectBandFaces(std::uint32_t v, LargeArray<std::uint32_t>& out) const;
   /** collect(i, out) for items 0..count-1, on the labeller's threads: the parts, joined
-   * in order, are what one thread would have appended. */
+   * in order, are what one thread would have appended. Huge pages: a batch's parts are
+   * tens of MB, fresh each time. */
   template <class Collect>
-  std::vector<std::vector<std::uint32_t>>
+  std::vector<LargeArray<std::uint32_t>>
   inOrder(std::size_t count, Collect collect) const;
   /** Per band triangle, the side of it in front (0 or 1: the side of the table's
    * opposite vertex) where it makes the cut wishes; kNoWish where it is no oriented
@@ -136,14 +137,22 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   report.cells += node_names_.size();
   buildAndSolve(report);
   {
-    std::vector<std::uint32_t> node_corners(4 * node_names_.size());
-    for (std::size_t i = 0; i < node_names_.size(); ++i)
-      cellCorners(table_, node_names_[i], &node_corners[4 * i]);
-    const PocketReport pockets = tunnelPockets(side_nodes_, node_corners, outside_);
-    report.pockets += pockets.pockets;
+    // Each node's neighbours across its faces, for the pockets and the dents.
+    const FaceNeighbours across(side_nodes_, node_names_.size());
+    {
+      const std::size_t nodes = node_names_.size();
+      LargeArray<std::uint32_t> node_corners(4 * nodes);
+      // A search per node: on every thread, each node's corners in its own slots.
+      const int workers = nodes >= kParallelItems ? static_cast<int>(threads_) : 1;
+#pragma omp parallel for schedule(static, 4096) num_threads(workers)
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(nodes); ++i)
+        cellCorners(table_, node_names_[i], &node_corners[4 * i]);
+      const PocketReport pockets = tunnelPockets(across, node_corners, outside_);
+      report.pockets += pockets.pockets;
+    }
+    report.deep_dents += dentToEveryPoint(
+        table_, large_, band_triangles_, side_nodes_, across, node_, node_names_, outside_);
   }
-  report.deep_dents +=
-      dentToEveryPoint(table_, large_, band_triangles_, side_nodes_, node_, node_names_, outside_);
   replaceTriangles(report);
   report.repair_flips += makeInterfaceManifold(
       table_, indices_, large_, node_, node_names_, outside_, in_mesh_);
@@ -185,17 +194,17 @@ VolumeLabeller::growRegion(const std::vector<std::uint32_t>& points)
   appendTriangleNeighbours(table_, &in_mesh_, points.size(), region_, large_);
   // The tetrahedra at each point (the search for their names is most of the work) in
   // parallel, numbered one after the other in the order of the points.
-  std::vector<std::vector<std::uint32_t>> names =
-      inOrder(region_.size(), [this](std::size_t i, std::vector<std::uint32_t>& out) {
+  std::vector<LargeArray<std::uint32_t>> names =
+      inOrder(region_.size(), [this](std::size_t i, LargeArray<std::uint32_t>& out) {
         forEachCellAt(table_, region_[i], [&out](std::uint32_t name) { out.push_back(name); });
       });
-  for (std::vector<std::uint32_t>& part : names) {
+  for (LargeArray<std::uint32_t>& part : names) {
     for (const std::uint32_t name : part)
       if (node_[name] == kNoCell) {
         node_[name] = static_cast<std::uint32_t>(node_names_.size());
         node_names_.push_back(name);
       }
-    std::vector<std::uint32_t>().swap(part);
+    LargeArray<std::uint32_t>().swap(part);
   }
 }
 
@@ -214,27 +223,27 @@ VolumeLabeller::collectBand()
   std::sort(band_points_.begin(), band_points_.end());
   // Per band point, each face whose first band corner it is, with the nodes on its two
   // sides (three entries): in parallel, then joined in the order of the points.
-  std::vector<std::vector<std::uint32_t>> found =
-      inOrder(band_points_.size(), [this](std::size_t i, std::vector<std::uint32_t>& out) {
+  std::vector<LargeArray<std::uint32_t>> found =
+      inOrder(band_points_.size(), [this](std::size_t i, LargeArray<std::uint32_t>& out) {
         collectBandFaces(band_points_[i], out);
       });
   std::size_t faces = 0;
-  for (const std::vector<std::uint32_t>& part : found)
+  for (const LargeArray<std::uint32_t>& part : found)
     faces += part.size() / 3;
   band_triangles_.reserve(faces);
   side_nodes_.reserve(2 * faces);
-  for (std::vector<std::uint32_t>& part : found) {
+  for (LargeArray<std::uint32_t>& part : found) {
     for (std::size_t j = 0; j < part.size(); j += 3) {
       band_triangles_.push_back(part[j]);
       side_nodes_.push_back(part[j + 1]);
       side_nodes_.push_back(part[j + 2]);
     }
-    std::vector<std::uint32_t>().swap(part); // its memory back before the next part
+    LargeArray<std::uint32_t>().swap(part); // its memory back before the next part
   }
 }
 
 void
-VolumeLabeller::collectBandFaces(std::uint32_t v, std::vector<std::uint32_t>& out) const
+VolumeLabeller::collectBandFaces(std::uint32_t v, LargeArray<std::uint32_t>& out) const
 {
   for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1]; ++s) {
     const std::uint32_t t = table_.vertex_triangles[s];
@@ -270,10 +279,11 @@ VolumeLabeller::collectBandFaces(std::uint32_t v, std::vector<std::uint32_t>& ou
 }
 
 template <class Collect>
-std::vector<std::vector<std::uint32_t>>
+std::vector<LargeArray<std::uint32_t>>
 VolumeLabeller::inOrder(std::size_t count, Collect collect) const
 {
-  return collectInOrderedBlocks(count, count >= kParallelItems ? threads_ : 1, collect);
+  return collectInOrderedBlocks<LargeArray<std::uint32_t>>(
+      count, count >= kParallelItems ? threads_ : 1, collect);
 }
 
 std::vector<std::int8_t>

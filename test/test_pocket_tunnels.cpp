@@ -18,14 +18,14 @@ using pcl_ufm::tunnelPockets;
 struct Row {
   std::vector<std::uint32_t> side_nodes = {kBeyond, 0, 0, 1, 1, kNoCell, 1, 2, 2, 3, 3, kNoCell};
   /** Four corners per node, no corner shared unless a test says so. */
-  std::vector<std::uint32_t> corners = {0, 1, 2, 3, 10, 11, 12, 13, 20, 21, 22, 23, 30, 31, 32, 33};
+  pcl_ufm::LargeArray<std::uint32_t> corners = {0, 1, 2, 3, 10, 11, 12, 13, 20, 21, 22, 23, 30, 31, 32, 33};
   std::vector<std::uint8_t> outside = {0, 1, 0, 1};
 };
 
 TEST(PocketTunnels, AnEnclosedPocketIsTunnelledToItsLabel)
 {
   Row row;
-  const auto report = tunnelPockets(row.side_nodes, row.corners, row.outside);
+  const auto report = tunnelPockets(pcl_ufm::FaceNeighbours(row.side_nodes, row.outside.size()), row.corners, row.outside);
   EXPECT_EQ(report.pockets, 1u);
   EXPECT_EQ(report.tunnelled, 1u);
   EXPECT_EQ(report.dissolved, 0u);
@@ -38,7 +38,7 @@ TEST(PocketTunnels, APocketTouchingItsLabelAtACornerTakesTheLabelAroundIt)
 {
   Row row;
   row.corners[8] = 3; // node 2 shares corner 3 with node 0
-  const auto report = tunnelPockets(row.side_nodes, row.corners, row.outside);
+  const auto report = tunnelPockets(pcl_ufm::FaceNeighbours(row.side_nodes, row.outside.size()), row.corners, row.outside);
   EXPECT_EQ(report.pockets, 1u);
   EXPECT_EQ(report.dissolved, 1u);
   EXPECT_EQ(report.tunnelled, 0u);
@@ -48,7 +48,7 @@ TEST(PocketTunnels, APocketTouchingItsLabelAtACornerTakesTheLabelAroundIt)
 TEST(PocketTunnels, APocketFurtherThanTheTunnelLengthStays)
 {
   Row row;
-  const auto report = tunnelPockets(row.side_nodes, row.corners, row.outside, 0);
+  const auto report = tunnelPockets(pcl_ufm::FaceNeighbours(row.side_nodes, row.outside.size()), row.corners, row.outside, 0);
   EXPECT_EQ(report.pockets, 1u);
   EXPECT_EQ(report.tunnelled, 0u);
   EXPECT_EQ(row.outside, (std::vector<std::uint8_t>{0, 1, 0, 1}));
@@ -62,10 +62,10 @@ TEST(PocketTunnels, AnOutsidePocketIsTunnelledToTheInfiniteSide)
   // side. Node 2 was a pocket too (inside, not its label's largest): the tunnel
   // through it leaves nothing of it to tunnel.
   std::vector<std::uint32_t> side_nodes = {kBeyond, 0, 0, 1, 1, 2, 2, kNoCell, kBeyond, 3, 3, 4};
-  std::vector<std::uint32_t> corners = {0,  1,  2,  3,  10, 11, 12, 13, 20, 21,
+  pcl_ufm::LargeArray<std::uint32_t> corners = {0,  1,  2,  3,  10, 11, 12, 13, 20, 21,
                                         22, 23, 30, 31, 32, 33, 40, 41, 42, 43};
   std::vector<std::uint8_t> outside = {0, 1, 0, 1, 1};
-  const auto report = tunnelPockets(side_nodes, corners, outside);
+  const auto report = tunnelPockets(pcl_ufm::FaceNeighbours(side_nodes, outside.size()), corners, outside);
   EXPECT_EQ(report.pockets, 1u);
   EXPECT_EQ(report.tunnelled, 1u);
   EXPECT_EQ(report.flipped, 1u);
@@ -77,9 +77,9 @@ TEST(PocketTunnels, EachLabelsLargestComponentIsNoPocket)
   // Everything enclosed (no unknown label, no infinite side): two inside nodes and
   // one outside node, each its label's largest component.
   std::vector<std::uint32_t> side_nodes = {0, 1, 1, 2};
-  std::vector<std::uint32_t> corners = {0, 1, 2, 3, 10, 11, 12, 13, 20, 21, 22, 23};
+  pcl_ufm::LargeArray<std::uint32_t> corners = {0, 1, 2, 3, 10, 11, 12, 13, 20, 21, 22, 23};
   std::vector<std::uint8_t> outside = {0, 0, 1};
-  const auto report = tunnelPockets(side_nodes, corners, outside);
+  const auto report = tunnelPockets(pcl_ufm::FaceNeighbours(side_nodes, outside.size()), corners, outside);
   EXPECT_EQ(report.pockets, 0u);
   EXPECT_EQ(outside, (std::vector<std::uint8_t>{0, 0, 1}));
 }
