@@ -25,6 +25,18 @@ collectInOrderedBlocks(std::size_t count, std::size_t blocks, Collect collect)
   return parts;
 }
 
+/** Sets \a bit of \a mark, atomically; true when this call set it. In the blocks of
+ * collectInOrderedBlocks, an item listed by whichever block claims its mark first is
+ * listed once: the joined parts then hold the items a serial pass lists, in an order
+ * that may vary. */
+inline bool
+claimMark(std::uint8_t& mark, std::uint8_t bit)
+{
+  if (__atomic_load_n(&mark, __ATOMIC_RELAXED) & bit)
+    return false;
+  return !(__atomic_fetch_or(&mark, bit, __ATOMIC_RELAXED) & bit);
+}
+
 /** The parts of collectInOrderedBlocks joined in order (each freed once copied). */
 inline std::vector<std::uint32_t>
 joinBlocks(std::vector<std::vector<std::uint32_t>> parts)

@@ -31,7 +31,7 @@ collectLink(const TriangleTable& table,
  * holds fewer than 1 / kSmallComponentRatio of the largest one's points; the triangles
  * are numbered among the mesh's, 0..mesh_count-1. */
 std::vector<std::uint32_t>
-smallOnes(DisjointSets& components,
+smallOnes(ConcurrentDisjointSets& components,
           const LargeArray<std::uint32_t>& first_triangle,
           std::size_t mesh_count)
 {
@@ -182,10 +182,12 @@ surfacePoints(const TriangleTable& table,
       }
   }
   // Per point, on the threads: whether its link is one cycle, and the pairs of its
-  // triangles to join; the joins then in the order of the points, on one thread.
+  // triangles to join, joined there (the components and their smallest members do not
+  // depend on the order of the joins).
   LargeArray<std::uint32_t> first_triangle(n, kNone);
+  ConcurrentDisjointSets components(mesh_count);
   const std::size_t chunks = (std::size_t(n) + kPointsPerChunk - 1) / kPointsPerChunk;
-  std::vector<std::vector<std::uint32_t>> joins = collectInOrderedBlocks(
+  collectInOrderedBlocks(
       chunks,
       std::max(1u, threads),
       [&](std::size_t chunk, std::vector<std::uint32_t>& pairs) {
@@ -203,14 +205,11 @@ surfacePoints(const TriangleTable& table,
                                  ? 1
                                  : 0;
         }
+        // Components of mesh triangles joined across edges.
+        for (std::size_t i = 0; i < pairs.size(); i += 2)
+          components.join(pairs[i], pairs[i + 1]);
+        pairs.clear();
       });
-  // Components of mesh triangles joined across edges.
-  DisjointSets components(mesh_count);
-  for (std::vector<std::uint32_t>& pairs : joins) {
-    for (std::size_t i = 0; i < pairs.size(); i += 2)
-      components.join(pairs[i], pairs[i + 1]);
-    std::vector<std::uint32_t>().swap(pairs);
-  }
   for (const std::uint32_t v : smallOnes(components, first_triangle, mesh_count)) {
     result.small[v] = 1;
     ++result.small_count;

@@ -25,16 +25,6 @@ constexpr std::size_t kParallelRebuildPoints = 2048;
 /** Fewer changed points than this are propagated on one thread. */
 constexpr std::size_t kParallelPropagatePoints = 1024;
 
-/** Sets \a bit of \a mark, atomically; true when this call set it (the first to
- * claim it). */
-bool
-claim(std::uint8_t& mark, std::uint8_t bit)
-{
-  if (__atomic_load_n(&mark, __ATOMIC_RELAXED) & bit)
-    return false;
-  return !(__atomic_fetch_or(&mark, bit, __ATOMIC_RELAXED) & bit);
-}
-
 /** A candidate triangle with its place in the removal queue. */
 struct QueueEntry {
   std::uint64_t key;      ///< the four levels, packed; smaller is removed first
@@ -251,7 +241,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
       [this, &changed_triangles](std::size_t i, std::vector<std::uint32_t>& out) {
         for (int j = 0; j < 3; ++j) {
           const std::uint32_t e = table_.triangle_edges[3 * changed_triangles[i] + j];
-          if (claim(edge_mark_[e], 1))
+          if (claimMark(edge_mark_[e], 1))
             out.push_back(e);
         }
       }));
@@ -272,7 +262,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
         const std::uint32_t e = edges[i];
         for (std::uint32_t k = table_.edge_offsets[e]; k < table_.edge_offsets[e + 1]; ++k) {
           const std::uint32_t t = table_.edge_triangles[k];
-          if (claim(triangle_mark_[t], kListed))
+          if (claimMark(triangle_mark_[t], kListed))
             out.push_back(t);
         }
       }));
@@ -294,7 +284,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
           return;
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t v = table_.corners[3 * triangles[i] + k];
-          if (claim(point_mark_[v], 1))
+          if (claimMark(point_mark_[v], 1))
             out.push_back(v);
         }
       }));

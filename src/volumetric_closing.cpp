@@ -2,6 +2,7 @@
 #include "volumetric_closing.h"
 
 #include "delaunay_cells.h"
+#include "disjoint_sets.h"
 #include "gabriel_test.h"
 #include "hole_closing.h"
 #include "inner_layers.h"
@@ -94,6 +95,13 @@ class VolumeLabeller {
   template <class Collect>
   std::vector<LargeArray<std::uint32_t>>
   inOrder(std::size_t count, Collect collect) const;
+  /** The threads for a loop over \a count items: one for few (waking others costs
+   * more). */
+  int
+  workersFor(std::int64_t count) const
+  {
+    return count >= static_cast<std::int64_t>(kParallelItems) ? static_cast<int>(threads_) : 1;
+  }
   /** Per band triangle, the side of it in front (0 or 1: the side of the table's
    * opposite vertex) where it makes the cut wishes; kNoWish where it is no oriented
    * mesh triangle, kBehindALayer where it lies behind another layer. */
@@ -157,8 +165,11 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   report.repair_flips += makeInterfaceManifold(
       table_, indices_, large_, node_, node_names_, outside_, in_mesh_);
   // Outward sides for the batches after this one and the final orientation: the
-  // labels' at the faces between them.
-  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+  // labels' at the faces between them. Each band triangle and point is listed once: on
+  // every thread, each writing its own entry.
+  const std::int64_t faces = static_cast<std::int64_t>(band_triangles_.size());
+#pragma omp parallel for schedule(static, 4096) num_threads(workersFor(faces))
+  for (std::int64_t i = 0; i < faces; ++i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];
     if (!in_mesh_[t] || !(large_[c[0]] || large_[c[1]] || large_[c[2]]))
@@ -176,8 +187,10 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
                          : -orientation(p0, p1, p2, &xyz_[3 * std::size_t(e)]);
     outward_[t] = o > 0.0 ? 1 : o < 0.0 ? -1 : 0;
   }
-  for (const std::uint32_t v : band_points_)
-    open_[v] = isClosedDisc(table_, in_mesh_, v) ? 0 : 1;
+  const std::int64_t points_in_band = static_cast<std::int64_t>(band_points_.size());
+#pragma omp parallel for schedule(static, 1024) num_threads(workersFor(points_in_band))
+  for (std::int64_t i = 0; i < points_in_band; ++i)
+    open_[band_points_[i]] = isClosedDisc(table_, in_mesh_, band_points_[i]) ? 0 : 1;
   reset();
 }
 
@@ -219,7 +232,19 @@ VolumeLabeller::collectBand()
     band_[v] = 1;
     band_points_.push_back(v);
   }
-  appendTriangleNeighbours(table_, nullptr, band_points_.size(), band_points_, band_);
+  // The neighbours in any order (the band is sorted next), each listed once.
+  for (LargeArray<std::uint32_t>& part :
+       inOrder(region_.size(), [this](std::size_t i, LargeArray<std::uint32_t>& out) {
+         const std::uint32_t v = region_[i];
+         for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
+              ++s)
+           for (int k = 0; k < 3; ++k) {
+             const std::uint32_t w = table_.corners[3 * table_.vertex_triangles[s] + k];
+             if (claimMark(band_[w], 1))
+               out.push_back(w);
+           }
+       }))
+    band_points_.insert(band_points_.end(), part.begin(), part.end());
   std::sort(band_points_.begin(), band_points_.end());
   // Per band point, each face whose first band corner it is, with the nodes on its two
   // sides (three entries): in parallel, then joined in the order of the points.
@@ -418,6 +443,73 @@ VolumeLabeller::reset()
   outside_.clear();
 }
 
+/** The clusters of \a open points (joined by Delaunay edges) of at least \a min_points,
+ * in the order of their lowest point. A cluster of at most \a batch_points lists its
+ * points as a depth-first walk from its lowest point meets them (the order its batch
+ * numbers its tetrahedra in); a larger one, which batchesOf cuts in space, ascending.
+ * The clusters themselves come from joins along the edges on every thread. */
+std::vector<std::vector<std::uint32_t>>
+openClusters(const TriangleTable& table,
+             const std::vector<std::uint8_t>& open,
+             std::size_t min_points,
+             std::size_t batch_points,
+             unsigned int threads)
+{
+  constexpr std::uint32_t kNoCluster = 0xffffffffu;
+  const std::uint32_t n = table.vertex_count;
+  ConcurrentDisjointSets sets(n);
+  const std::int64_t edges = static_cast<std::int64_t>(table.edgeCount());
+#pragma omp parallel for schedule(static, 16384) num_threads(static_cast<int>(threads == 0 ? 1 : threads))
+  for (std::int64_t e = 0; e < edges; ++e) {
+    const std::uint32_t a = table.edge_vertices[2 * e], b = table.edge_vertices[2 * e + 1];
+    if (open[a] && open[b])
+      sets.join(a, b);
+  }
+  // Per point, the cluster it is in (by its root, the lowest point), for the clusters
+  // kept.
+  LargeArray<std::uint32_t> root(n, kNoCluster);
+  LargeArray<std::uint32_t> size(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (open[v])
+      ++size[root[v] = sets.find(v)];
+  std::vector<std::vector<std::uint32_t>> clusters;
+  LargeArray<std::uint32_t> cluster_of(n, kNoCluster);
+  std::vector<std::uint8_t> seen;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (root[seed] != seed || size[seed] < min_points)
+      continue;
+    if (size[seed] > batch_points) {
+      cluster_of[seed] = static_cast<std::uint32_t>(clusters.size());
+      clusters.emplace_back().reserve(size[seed]);
+      continue;
+    }
+    if (seen.empty())
+      seen.assign(n, 0);
+    std::vector<std::uint32_t>& cluster = clusters.emplace_back();
+    cluster.reserve(size[seed]);
+    stack.assign(1, seed);
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      cluster.push_back(v);
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = table.corners[3 * table.vertex_triangles[s] + k];
+          if (open[w] && !seen[w]) {
+            seen[w] = 1;
+            stack.push_back(w);
+          }
+        }
+    }
+  }
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (root[v] != kNoCluster && cluster_of[root[v]] != kNoCluster)
+      clusters[cluster_of[root[v]]].push_back(v);
+  return clusters;
+}
+
 /** Cuts \a points (a range of them) into pieces of at most \a batch_points at
  * the median of their longest extent, recursively: pieces compact in space (Delaunay
  * neighbours are not: a noisy region's edges cross the object). */
@@ -509,33 +601,8 @@ closeLargeRegionsByVolume(const TriangleTable& table,
     for (std::uint32_t v = 0; v < n; ++v)
       open[v] = !surface.closed[v] || surface.small[v] ? 1 : 0;
   }
-  std::vector<std::vector<std::uint32_t>> clusters;
-  {
-    std::vector<std::uint8_t> seen(n, 0);
-    std::vector<std::uint32_t> cluster, stack;
-    for (std::uint32_t seed = 0; seed < n; ++seed) {
-      if (!open[seed] || seen[seed])
-        continue;
-      cluster.clear();
-      stack.assign(1, seed);
-      seen[seed] = 1;
-      while (!stack.empty()) {
-        const std::uint32_t v = stack.back();
-        stack.pop_back();
-        cluster.push_back(v);
-        for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
-          for (int k = 0; k < 3; ++k) {
-            const std::uint32_t w = table.corners[3 * table.vertex_triangles[s] + k];
-            if (open[w] && !seen[w]) {
-              seen[w] = 1;
-              stack.push_back(w);
-            }
-          }
-      }
-      if (cluster.size() >= min_region_points)
-        clusters.push_back(cluster);
-    }
-  }
+  std::vector<std::vector<std::uint32_t>> clusters =
+      openClusters(table, open, min_region_points, batch_points, threads);
   if (clusters.empty())
     return report;
   // The typical face: median size of the matched triangles.

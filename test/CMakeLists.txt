@@ -23,6 +23,7 @@ set(PCL_UFM_TESTS
   test_patch_topology
   test_min_cut
   test_pocket_tunnels
+  test_disjoint_sets
   test_orientation
   test_mesh_quality
   test_reconstruction_shapes
