@@ -46,11 +46,14 @@ constexpr std::size_t kParallelInsertionPoints = 50000;
 constexpr int kLockGridCellsPerAxis = 50;
 #endif
 
-std::vector<PointWithIndex>
+/** Huge pages for what is fresh at every reconstruction and tens of MB at a million
+ * points: first touching 4 KiB pages costs more than the work on them on some virtual
+ * machines (large_array.h). */
+LargeArray<PointWithIndex>
 pointsWithIndices(const std::vector<double>& xyz)
 {
   const std::size_t n = xyz.size() / 3;
-  std::vector<PointWithIndex> points;
+  LargeArray<PointWithIndex> points;
   points.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     points.emplace_back(Kernel::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
@@ -64,7 +67,7 @@ insertSequentially(const std::vector<double>& xyz,
                    Delaunay& triangulation,
                    const StageProgress& progress)
 {
-  std::vector<PointWithIndex> points = pointsWithIndices(xyz);
+  LargeArray<PointWithIndex> points = pointsWithIndices(xyz);
   const std::size_t n = points.size();
   // What CGAL's range insertion of (point, index) pairs does, spelled out so that
   // progress can be reported and a cancel honoured between points: a Hilbert sort,
@@ -110,7 +113,7 @@ insertInParallel(const std::vector<double>& xyz,
 {
   if (progress && !progress(0.0))
     return false;
-  const std::vector<PointWithIndex> points = pointsWithIndices(xyz);
+  const LargeArray<PointWithIndex> points = pointsWithIndices(xyz);
   // No more than TBB can have: it warns on stderr for each request beyond its limit (the
   // cores), and the triangulation is the same on any number.
   tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::info::default_concurrency()));
@@ -139,7 +142,7 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned 
   if (faces.dimension < 3)
     return;
   using Cell = typename Triangulation::Cell_handle;
-  std::vector<Cell> cells;
+  LargeArray<Cell> cells; // huge pages, as pointsWithIndices
   cells.reserve(triangulation.tds().number_of_cells());
   for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end();
        ++cell)
@@ -158,7 +161,7 @@ extractFaces(const Triangulation& triangulation, DelaunayFaces& faces, unsigned 
   };
   const std::size_t blocks = (cells.size() + kCellsPerBlock - 1) / kCellsPerBlock;
   std::vector<std::size_t> first_face(blocks + 1, 0);
-  std::vector<std::uint8_t> own(cells.size());
+  LargeArray<std::uint8_t> own(cells.size());
   const int workers = static_cast<int>(std::max(1u, threads));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(workers)
   for (std::int64_t block = 0; block < static_cast<std::int64_t>(blocks); ++block) {

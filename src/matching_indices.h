@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
 #include "triangle_table.h"
 
 #include <cstdint>
@@ -50,13 +51,14 @@ class MatchingIndices {
   std::uint8_t
   edgeContribution(std::uint32_t e, std::uint8_t own_absolute) const;
 
-  std::vector<std::uint8_t> absolute_;     ///< per triangle
-  std::vector<std::uint8_t> neighbouring_; ///< per triangle
+  // Huge pages (large_array.h): tens of MB at a million points, fresh each time.
+  LargeArray<std::uint8_t> absolute_;     ///< per triangle
+  LargeArray<std::uint8_t> neighbouring_; ///< per triangle
   // Per edge: the largest M_g on it, how often it occurs (capped at 2), and the largest
   // value below it: enough to exclude any one triangle from the maximum.
-  std::vector<std::uint8_t> edge_max_;
-  std::vector<std::uint8_t> edge_max_count_;
-  std::vector<std::uint8_t> edge_second_;
+  LargeArray<std::uint8_t> edge_max_;
+  LargeArray<std::uint8_t> edge_max_count_;
+  LargeArray<std::uint8_t> edge_second_;
 };
 
 } // namespace pcl_ufm

@@ -30,10 +30,11 @@ computeMeshTopology(const std::vector<Triangle>& faces, std::size_t vertex_count
   MeshTopology topology;
   topology.faces = faces.size();
 
-  std::vector<char> used(vertex_count, 0);
-  std::vector<Side> sides;
+  // Huge pages (large_array.h): hundreds of MB for a mesh of millions of faces.
+  LargeArray<char> used(vertex_count, 0);
+  LargeArray<Side> sides;
   sides.reserve(3 * faces.size());
-  std::vector<Triangle> sorted_faces;
+  LargeArray<Triangle> sorted_faces;
   sorted_faces.reserve(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const Triangle& t = faces[f];
@@ -93,7 +94,7 @@ computeMeshTopology(const std::vector<Triangle>& faces, std::size_t vertex_count
   }
 
   // Components and fans.
-  std::vector<char> is_root(faces.size(), 0);
+  LargeArray<char> is_root(faces.size(), 0);
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const Triangle& t = faces[f];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
@@ -102,7 +103,8 @@ computeMeshTopology(const std::vector<Triangle>& faces, std::size_t vertex_count
   }
   topology.connected_components = std::count(is_root.begin(), is_root.end(), 1);
 
-  std::vector<std::pair<std::uint32_t, std::size_t>> vertex_fans;
+  LargeArray<std::pair<std::uint32_t, std::size_t>> vertex_fans;
+  vertex_fans.reserve(3 * faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const Triangle& t = faces[f];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])

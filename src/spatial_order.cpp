@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "spatial_order.h"
 
+#include "large_array.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,9 +33,9 @@ struct KeyedPoint {
 } // namespace
 
 std::vector<std::uint32_t>
-mortonOrder(const std::vector<double>& xyz)
+mortonOrder(const double* xyz, std::size_t count)
 {
-  const std::size_t n = xyz.size() / 3;
+  const std::size_t n = count;
   std::vector<std::uint32_t> order(n);
   if (n == 0)
     return order;
@@ -50,7 +52,7 @@ mortonOrder(const std::vector<double>& xyz)
   // Huge coordinates may overflow the extent: then every point shares cell 0 and the
   // order is by coordinates alone.
   const double scale = extent > 0.0 && std::isfinite(extent) ? kCells / extent : 0.0;
-  std::vector<KeyedPoint> keyed(n);
+  LargeArray<KeyedPoint> keyed(n); // huge pages: 16 MB at a million points
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t key = 0;
     for (int c = 0; c < 3; ++c) {
@@ -59,7 +61,7 @@ mortonOrder(const std::vector<double>& xyz)
     }
     keyed[i] = {key, static_cast<std::uint32_t>(i)};
   }
-  std::sort(keyed.begin(), keyed.end(), [&xyz](const KeyedPoint& a, const KeyedPoint& b) {
+  std::sort(keyed.begin(), keyed.end(), [xyz](const KeyedPoint& a, const KeyedPoint& b) {
     if (a.key != b.key)
       return a.key < b.key;
     for (int c = 0; c < 3; ++c)

@@ -415,9 +415,9 @@ UmbrellaMatching::releaseUmbrellas()
 {
   std::vector<std::uint8_t>().swap(in_umbrella_);
   std::vector<std::uint32_t>().swap(colour_);
-  std::vector<std::uint8_t>().swap(edge_mark_);
-  std::vector<std::uint8_t>().swap(triangle_mark_);
-  std::vector<std::uint8_t>().swap(point_mark_);
+  LargeArray<std::uint8_t>().swap(edge_mark_);
+  LargeArray<std::uint8_t>().swap(triangle_mark_);
+  LargeArray<std::uint8_t>().swap(point_mark_);
 }
 
 std::vector<std::uint32_t>

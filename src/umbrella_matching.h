@@ -123,7 +123,7 @@ class UmbrellaMatching {
   std::vector<std::uint8_t> matched_;
   std::size_t matched_count_ = 0;
   // propagate()'s marks (all 0 between calls): touched edges, triangles, points.
-  std::vector<std::uint8_t> edge_mark_, triangle_mark_, point_mark_;
+  LargeArray<std::uint8_t> edge_mark_, triangle_mark_, point_mark_;
   bool yield_own_picks_ = false;
   const std::vector<std::uint8_t>* geometric_index_ = nullptr;
   std::vector<std::uint32_t> colour_; ///< scratch of colourClasses, kNoColour between

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "usable_points.h"
 
+#include "large_array.h"
 #include "spatial_order.h"
 
 #include <algorithm>
@@ -65,13 +66,14 @@ collectUsablePoints(const PointView& points,
   // the lowest input index.
   if (!std::is_sorted(finite.begin(), finite.end()))
     std::sort(finite.begin(), finite.end());
-  std::vector<double> xyz(3 * finite.size());
+  // Huge pages (large_array.h): tens of MB at a million points.
+  LargeArray<double> xyz(3 * finite.size());
   for (std::size_t i = 0; i < finite.size(); ++i) {
     const float* p = pointAt(points, finite[i]);
     for (int c = 0; c < 3; ++c)
       xyz[3 * i + c] = p[c];
   }
-  const std::vector<std::uint32_t> order = mortonOrder(xyz);
+  const std::vector<std::uint32_t> order = mortonOrder(xyz.data(), finite.size());
   std::vector<std::uint32_t> source_index;
   source_index.reserve(order.size());
   usable.xyz.reserve(xyz.size());
