@@ -793,10 +793,11 @@ class RegionSolver {
   std::vector<std::uint8_t>& in_mesh_;
   const ClosingLimits& limits_;
 
-  // Global maps to local numbers, kNone outside the current region.
-  std::vector<std::uint32_t> vertex_local_;
-  std::vector<std::uint32_t> triangle_local_;
-  std::vector<std::uint32_t> edge_local_;
+  // Global maps to local numbers, kNone outside the current region. Huge pages
+  // (large_array.h): 60 MB at a million points, fresh at every closing pass.
+  LargeArray<std::uint32_t> vertex_local_;
+  LargeArray<std::uint32_t> triangle_local_;
+  LargeArray<std::uint32_t> edge_local_;
 
   std::vector<std::uint32_t> region_;
   std::vector<std::uint32_t> free_;  ///< triangles with every corner in the region

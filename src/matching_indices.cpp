@@ -7,7 +7,7 @@ namespace pcl_ufm {
 
 void
 MatchingIndices::computeAll(const TriangleTable& table,
-                            const std::vector<std::uint8_t>& in_umbrella,
+                            const LargeArray<std::uint8_t>& in_umbrella,
                             unsigned int threads)
 {
   const auto triangle_count = static_cast<std::int64_t>(table.triangleCount());
@@ -35,7 +35,7 @@ MatchingIndices::computeAll(const TriangleTable& table,
 
 bool
 MatchingIndices::refreshAbsolute(const TriangleTable& table,
-                                 const std::vector<std::uint8_t>& in_umbrella,
+                                 const LargeArray<std::uint8_t>& in_umbrella,
                                  std::uint32_t t)
 {
   const std::uint32_t* slot = &table.triangle_slots[3 * t];

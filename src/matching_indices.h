@@ -18,7 +18,7 @@ class MatchingIndices {
   /** Computes every index from scratch, on \a threads threads (the same for any count). */
   void
   computeAll(const TriangleTable& table,
-             const std::vector<std::uint8_t>& in_umbrella,
+             const LargeArray<std::uint8_t>& in_umbrella,
              unsigned int threads = 1);
 
   /** Absolute index M_f (0..3): how many corners' umbrellas contain triangle t. */
@@ -38,7 +38,7 @@ class MatchingIndices {
   /** Recomputes M_f of triangle t from the umbrellas; returns whether it changed. */
   bool
   refreshAbsolute(const TriangleTable& table,
-                  const std::vector<std::uint8_t>& in_umbrella,
+                  const LargeArray<std::uint8_t>& in_umbrella,
                   std::uint32_t t);
   /** Recomputes the per-edge maxima of edge e from the current M_f. */
   void

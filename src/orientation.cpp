@@ -114,7 +114,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
 
   // Hinted triangles first: each takes its known side, and the unhinted ones around
   // them follow breadth first, from all hinted triangles at once.
-  std::vector<std::uint8_t> placed(count, 0);
+  LargeArray<std::uint8_t> placed(count, 0); // huge pages, as sideNeighbours
   if (hinted) {
     std::vector<std::uint32_t> queue;
     for (std::size_t t = 0; t < count; ++t)
@@ -139,7 +139,7 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
 
   // Unit normals as the triangles stand, only for the components that need the
   // spanning tree below (a flip negates them).
-  std::vector<float> normal;
+  LargeArray<float> normal;
   const auto computeNormal = [&](std::uint32_t t) {
     const double* p = &xyz[3 * std::size_t(triangles[t][0])];
     const double* q = &xyz[3 * std::size_t(triangles[t][1])];

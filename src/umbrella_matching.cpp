@@ -413,7 +413,7 @@ UmbrellaMatching::iterate(int maximum_iterations,
 void
 UmbrellaMatching::releaseUmbrellas()
 {
-  std::vector<std::uint8_t>().swap(in_umbrella_);
+  LargeArray<std::uint8_t>().swap(in_umbrella_);
   std::vector<std::uint32_t>().swap(colour_);
   LargeArray<std::uint8_t>().swap(edge_mark_);
   LargeArray<std::uint8_t>().swap(triangle_mark_);

@@ -54,7 +54,7 @@ class UmbrellaMatching {
           const StageProgress& progress = {});
 
   /** in_umbrella[s]: triangle vertex_triangles[s] is in the umbrella of its vertex. */
-  const std::vector<std::uint8_t>&
+  const LargeArray<std::uint8_t>&
   inUmbrella() const
   {
     return in_umbrella_;
@@ -118,7 +118,7 @@ class UmbrellaMatching {
   static constexpr std::uint32_t kNoColour = 0xffffffffu;
 
   const TriangleTable& table_;
-  std::vector<std::uint8_t> in_umbrella_;
+  LargeArray<std::uint8_t> in_umbrella_; ///< huge pages: 20 MB at a million points
   MatchingIndices indices_;
   std::vector<std::uint8_t> matched_;
   std::size_t matched_count_ = 0;

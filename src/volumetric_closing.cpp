@@ -627,6 +627,10 @@ closeLargeRegionsByVolume(const TriangleTable& table,
   {
     std::vector<std::array<std::uint32_t, 3>> oriented;
     std::vector<std::uint32_t> source;
+    const std::size_t mesh_count = static_cast<std::size_t>(
+        std::count_if(in_mesh.begin(), in_mesh.end(), [](std::uint8_t m) { return m != 0; }));
+    oriented.reserve(mesh_count);
+    source.reserve(mesh_count);
     for (std::size_t t = 0; t < triangle_count; ++t)
       if (in_mesh[t]) {
         oriented.push_back({table.corners[3 * t], table.corners[3 * t + 1],

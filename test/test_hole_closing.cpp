@@ -471,8 +471,8 @@ TEST(PieceAbsorption, SpikeMovesToTheNearestFace)
 
   // Triangles of the closing (no umbrella wants them) move; matched ones stay.
   pcl_ufm::MatchingIndices unmatched;
-  unmatched.computeAll(table, std::vector<std::uint8_t>(table.vertex_triangles.size(), 0));
-  std::vector<std::uint8_t> in_umbrella(table.vertex_triangles.size(), 0);
+  unmatched.computeAll(table, pcl_ufm::LargeArray<std::uint8_t>(table.vertex_triangles.size(), 0));
+  pcl_ufm::LargeArray<std::uint8_t> in_umbrella(table.vertex_triangles.size(), 0);
   for (std::uint32_t s = 0; s < table.vertex_triangles.size(); ++s)
     in_umbrella[s] = mesh.in_mesh[table.vertex_triangles[s]];
   pcl_ufm::MatchingIndices matched;

@@ -58,7 +58,7 @@ class MatchingIndicesTest : public ::testing::Test {
   }
 
   TriangleTable table;
-  std::vector<std::uint8_t> in_umbrella;
+  pcl_ufm::LargeArray<std::uint8_t> in_umbrella;
   pcl_ufm::MatchingIndices indices;
 };
 
@@ -172,7 +172,7 @@ TEST(MatchingIndices, TheSameOnAnyThreadCount)
   TriangleTable table;
   pcl_ufm::buildTriangleTable(faces, xyz, table);
   ASSERT_GT(table.triangleCount(), 3u * 8192u);
-  std::vector<std::uint8_t> in_umbrella(table.vertex_triangles.size());
+  pcl_ufm::LargeArray<std::uint8_t> in_umbrella(table.vertex_triangles.size());
   std::bernoulli_distribution picked(0.4);
   for (std::uint8_t& slot : in_umbrella)
     slot = picked(random) ? 1 : 0;
