@@ -3,6 +3,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace pcl_ufm {
@@ -23,7 +25,12 @@ releaseLargeArray(void* pointer, std::size_t bytes) noexcept;
 /** Bytes from which allocateLargeArray maps huge-page memory. */
 constexpr std::size_t kLargeArrayBytes = std::size_t(1) << 21;
 
-/** std::allocator for the big flat arrays (triangle table, Delaunay faces, cells). */
+/** std::allocator for the big flat arrays (triangle table, Delaunay faces, cells).
+ * Elements made without a value are default-initialised, as by `new T[n]`: a
+ * LargeArray<T>(n) or resize(n) of numbers leaves them unset, to be written by the loops
+ * that fill the array (on every thread, so that the first touch of the pages is spread
+ * over them). Give a value (LargeArray<T>(n, 0), resize(n, 0), assign) where zeros or
+ * another start are wanted. */
 template <class T>
 struct LargeArrayAllocator {
   using value_type = T;
@@ -42,6 +49,19 @@ struct LargeArrayAllocator {
   deallocate(T* pointer, std::size_t n) noexcept
   {
     releaseLargeArray(pointer, n * sizeof(T));
+  }
+  /** Default-initialisation where no value is given (see above). */
+  template <class U>
+  void
+  construct(U* pointer) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(pointer)) U;
+  }
+  template <class U, class... Arguments>
+  void
+  construct(U* pointer, Arguments&&... arguments)
+  {
+    ::new (static_cast<void*>(pointer)) U(std::forward<Arguments>(arguments)...);
   }
   template <class U>
   bool

@@ -25,9 +25,10 @@ MinCut::placeArcs()
   for (std::size_t i = 0; i < nodes_; ++i)
     first_[i + 1] += first_[i];
   const std::size_t arcs = first_[nodes_];
-  head_.resize(arcs);
-  sister_.resize(arcs);
-  residual_.resize(arcs);
+  // Zeros: an arc counted but never added stays empty (no residual, never followed).
+  head_.resize(arcs, 0);
+  sister_.resize(arcs, 0);
+  residual_.resize(arcs, 0.0);
   fill_.assign(first_.begin(), first_.end() - 1);
   arcs_placed_ = true;
 }
