@@ -143,10 +143,12 @@ class Absorber {
 bool
 Absorber::absorbPoint(std::uint32_t p)
 {
-  // Over the tetrahedra (p, a, b, d) at p, each seen from its three faces at p: the one
-  // whose face abd across from p is in the mesh, with the shortest new edges. Where none
-  // is, two tetrahedra: (p, a, b, d) and the one behind abd, (z, a, b, d), with
-  // zab, zbd or zad in the mesh, kept only if all five corners end as closed discs.
+  // Over the tetrahedra (p, a, b, d) at p: the one whose face abd across from p is in
+  // the mesh, with the shortest new edges. Where none is, two tetrahedra: (p, a, b, d)
+  // and the one behind abd, (z, a, b, d), with zab, zbd or zad in the mesh, kept only if
+  // all five corners end as closed discs. Each tetrahedron is met from its three faces
+  // at p and taken from the lowest-numbered one: its moves list that face first, so they
+  // are the first of the three among equal reaches (as when all three were listed).
   Moves<4> one;
   Moves<6> two;
   for (std::uint32_t s = table_.vertex_offsets[p]; s < table_.vertex_offsets[p + 1]; ++s) {
@@ -157,10 +159,12 @@ Absorber::absorbPoint(std::uint32_t p)
       const std::uint32_t d = table_.opposite[2 * pab + side];
       if (d == kNoOppositeVertex)
         continue;
-      const std::uint32_t abd = triangleOnEdge(table_, edgeAcross(table_, pab, p), d);
       const std::uint32_t pad = triangleOnEdge(table_, edgeAcross(table_, pab, b), d);
       const std::uint32_t pbd = triangleOnEdge(table_, edgeAcross(table_, pab, a), d);
-      if (abd == kNone || pad == kNone || pbd == kNone || apart_[abd])
+      if (pad == kNone || pbd == kNone || pad < pab || pbd < pab)
+        continue;
+      const std::uint32_t abd = triangleOnEdge(table_, edgeAcross(table_, pab, p), d);
+      if (abd == kNone || apart_[abd])
         continue;
       // The cap's new edges, pa, pb and pd: within the ratio of the typical edge, or of
       // the longest edge of the face given up where the surface is coarser there.
