@@ -2,7 +2,6 @@
 #include "surface_points.h"
 
 #include "disjoint_sets.h"
-#include "ordered_blocks.h"
 
 #include <algorithm>
 #include <numeric>
@@ -186,30 +185,32 @@ surfacePoints(const TriangleTable& table,
   // depend on the order of the joins).
   LargeArray<std::uint32_t> first_triangle(n, kNone);
   ConcurrentDisjointSets components(mesh_count);
-  const std::size_t chunks = (std::size_t(n) + kPointsPerChunk - 1) / kPointsPerChunk;
-  collectInOrderedBlocks(
-      chunks,
-      std::max(1u, threads),
-      [&](std::size_t chunk, std::vector<std::uint32_t>& pairs) {
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-        std::vector<std::uint32_t> ends;
-        const auto end =
-            static_cast<std::uint32_t>(std::min<std::size_t>(n, (chunk + 1) * kPointsPerChunk));
-        for (auto v = static_cast<std::uint32_t>(chunk * kPointsPerChunk); v < end; ++v) {
-          const std::uint32_t count = offsets[v + 1] - offsets[v];
-          if (count == 0)
-            continue;
-          first_triangle[v] = at[offsets[v]];
-          result.closed[v] = checkPointFan(
-                                 table, mesh_triangles, v, &at[offsets[v]], count, link, ends, pairs)
-                                 ? 1
-                                 : 0;
-        }
-        // Components of mesh triangles joined across edges.
-        for (std::size_t i = 0; i < pairs.size(); i += 2)
-          components.join(pairs[i], pairs[i + 1]);
-        pairs.clear();
-      });
+  const std::int64_t chunks =
+      static_cast<std::int64_t>((std::size_t(n) + kPointsPerChunk - 1) / kPointsPerChunk);
+#pragma omp parallel num_threads(static_cast<int>(std::max(1u, threads)))
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+    std::vector<std::uint32_t> ends, pairs;
+#pragma omp for schedule(static, 1)
+    for (std::int64_t chunk = 0; chunk < chunks; ++chunk) {
+      const auto end = static_cast<std::uint32_t>(
+          std::min<std::size_t>(n, (std::size_t(chunk) + 1) * kPointsPerChunk));
+      for (auto v = static_cast<std::uint32_t>(chunk * kPointsPerChunk); v < end; ++v) {
+        const std::uint32_t count = offsets[v + 1] - offsets[v];
+        if (count == 0)
+          continue;
+        first_triangle[v] = at[offsets[v]];
+        result.closed[v] =
+            checkPointFan(table, mesh_triangles, v, &at[offsets[v]], count, link, ends, pairs)
+                ? 1
+                : 0;
+      }
+      // Components of mesh triangles joined across edges.
+      for (std::size_t i = 0; i < pairs.size(); i += 2)
+        components.join(pairs[i], pairs[i + 1]);
+      pairs.clear();
+    }
+  }
   for (const std::uint32_t v : smallOnes(components, first_triangle, mesh_count)) {
     result.small[v] = 1;
     ++result.small_count;

@@ -151,8 +151,7 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
       const std::size_t nodes = node_names_.size();
       LargeArray<std::uint32_t> node_corners(4 * nodes);
       // A search per node: on every thread, each node's corners in its own slots.
-      const int workers = nodes >= kParallelItems ? static_cast<int>(threads_) : 1;
-#pragma omp parallel for schedule(static, 4096) num_threads(workers)
+#pragma omp parallel for schedule(static, 4096) num_threads(workersFor(std::int64_t(nodes)))
       for (std::int64_t i = 0; i < static_cast<std::int64_t>(nodes); ++i)
         cellCorners(table_, node_names_[i], &node_corners[4 * i]);
       const PocketReport pockets = tunnelPockets(across, node_corners, outside_);
