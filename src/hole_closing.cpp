@@ -95,6 +95,17 @@ class RegionSolver {
 #endif
   }
 
+  /** Backtracking steps per attempt: fewer where the SAT solver takes over after them. */
+  std::size_t
+  searchNodes() const
+  {
+#ifdef PCL_UFM_HAVE_CADICAL
+    return limits_.sat_search_nodes;
+#else
+    return limits_.search_nodes;
+#endif
+  }
+
 #ifdef PCL_UFM_HAVE_CADICAL
   /** The region as SAT: a variable per undecided free triangle; every region edge in 0
    * or 2 triangles (exactly one more where one is there already); every point with a
@@ -671,7 +682,7 @@ class RegionSolver {
   bool
   search()
   {
-    if (nodes_ > limits_.search_nodes || total_nodes_ > total_node_budget_) {
+    if (nodes_ > searchNodes() || total_nodes_ > total_node_budget_) {
       aborted_ = true;
       return false;
     }

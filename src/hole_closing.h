@@ -32,14 +32,20 @@ struct ClosingLimits {
   std::size_t piece_points = 300;
   std::size_t region_triangles = 4000;  ///< free triangles above which a region is not
                                         ///< searched
-  std::size_t search_nodes = 20000;     ///< backtracking steps per attempt
+  std::size_t search_nodes = 20000;     ///< backtracking steps per attempt (no SAT solver)
+  /** With CaDiCaL: backtracking steps per attempt before the SAT solver takes the
+   * region. A region the backtracking solves at all takes it a few hundred steps (on
+   * the noisy Igea 100k: 155 at the median, 572 at the 90th percentile); one it gives
+   * up on burns the whole attempt (20,000 steps, 6.5 ms) before the solver closes it
+   * in one or two. */
+  std::size_t sat_search_nodes = 2000;
   /** Backtracking steps over the whole closing, so that its time is linear in the cloud
    * even when most of it is open: search_base_nodes + search_nodes_per_point times the
    * points. */
   std::size_t search_base_nodes = 1000000;
   std::size_t search_nodes_per_point = 20;
   /** With CaDiCaL: free triangles above which a region is not tried at all; regions
-   * past region_triangles or search_nodes go to the SAT solver. */
+   * past region_triangles or sat_search_nodes go to the SAT solver. */
   std::size_t sat_region_triangles = 20000;
   std::size_t sat_rounds = 100;          ///< solve, cut two-fan points, solve again
   /** Clauses the solver learns (about one per conflict) over one instance's rounds,

@@ -60,6 +60,16 @@ struct MatchedMesh {
     return removed;
   }
 
+  /** A hole of two adjacent fans: those of v and of its first triangle's next corner. */
+  std::size_t
+  removeTwoAdjacentFans(std::uint32_t v)
+  {
+    std::uint32_t a, b;
+    table.otherCorners(table.vertex_triangles[table.vertex_offsets[v]], v, a, b);
+    const std::size_t removed = removeTrianglesAt(v);
+    return removed + removeTrianglesAt(a);
+  }
+
   pcl_ufm::MeshTopology
   topology() const
   {
@@ -85,11 +95,7 @@ TEST(HoleClosing, HolesAroundRemovedFansAreClosedWithDelaunayTriangles)
   std::size_t removed = 0;
   for (const std::uint32_t v : {10u, 700u, 1400u})
     removed += mesh.removeTrianglesAt(v);
-  const std::uint32_t v = 1900;
-  removed += mesh.removeTrianglesAt(v);
-  std::uint32_t a, b;
-  mesh.table.otherCorners(mesh.table.vertex_triangles[mesh.table.vertex_offsets[v]], v, a, b);
-  removed += mesh.removeTrianglesAt(a);
+  removed += mesh.removeTwoAdjacentFans(1900);
   EXPECT_FALSE(mesh.topology().watertight);
 
   const auto report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh);
@@ -114,11 +120,7 @@ TEST(HoleClosing, SatSolverKeepsToTheRegionBudget)
   // A hole of two adjacent fans, every region sent to the SAT solver (no backtracking).
   MatchedMesh mesh(34);
   ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
-  const std::uint32_t v = 600;
-  mesh.removeTrianglesAt(v);
-  std::uint32_t a, b;
-  mesh.table.otherCorners(mesh.table.vertex_triangles[mesh.table.vertex_offsets[v]], v, a, b);
-  mesh.removeTrianglesAt(a);
+  mesh.removeTwoAdjacentFans(600);
   const auto holed = mesh.in_mesh;
   pcl_ufm::ClosingLimits limits;
   limits.region_triangles = 0;
@@ -136,6 +138,32 @@ TEST(HoleClosing, SatSolverKeepsToTheRegionBudget)
   EXPECT_EQ(report.closed_regions, 0u);
   EXPECT_EQ(report.unclosed_regions, report.regions);
   EXPECT_EQ(mesh.in_mesh, holed);
+}
+
+TEST(HoleClosing, BacktrackingHandsTheRegionToTheSatSolverAfterItsOwnBudget)
+{
+  // A hole of two adjacent fans: a few backtracking steps close it.
+  MatchedMesh mesh(35);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  mesh.removeTwoAdjacentFans(900);
+  const auto holed = mesh.in_mesh;
+  pcl_ufm::ClosingLimits limits;
+
+  // No backtracking step before the solver, and no conflict for it: the backtracking's
+  // budget without a solver (search_nodes) does not apply, and nothing closes.
+  limits.sat_search_nodes = 0;
+  limits.sat_region_work = 0;
+  auto report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_GE(report.regions, 1u);
+  EXPECT_EQ(report.closed_regions, 0u);
+  EXPECT_EQ(mesh.in_mesh, holed);
+
+  // The solver with its budget closes what the backtracking gave up on at once.
+  limits.sat_region_work = pcl_ufm::ClosingLimits().sat_region_work;
+  report = pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, report.regions);
+  EXPECT_TRUE(mesh.topology().watertight);
+  EXPECT_EQ(mesh.topology().genus, 0);
 }
 #endif
 
