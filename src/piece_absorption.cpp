@@ -28,6 +28,20 @@ edgeAcross(const TriangleTable& table, std::uint32_t t, std::uint32_t v)
   return table.triangle_edges[3 * t + (c[0] == v ? 2 : c[1] == v ? 1 : 0)];
 }
 
+/** The ascending corner triple of triangle (u, v, w): the table numbers triangles in the
+ * lexicographic order of these, so two triangles compare without looking them up. */
+std::array<std::uint32_t, 3>
+ascending(std::uint32_t u, std::uint32_t v, std::uint32_t w)
+{
+  if (u > v)
+    std::swap(u, v);
+  if (v > w)
+    std::swap(v, w);
+  if (u > v)
+    std::swap(u, v);
+  return {u, v, w};
+}
+
 /** Faces to toggle, by how far the new edges reach (the shortest first, then the lowest
  * faces). */
 template <std::size_t N>
@@ -159,9 +173,13 @@ Absorber::absorbPoint(std::uint32_t p)
       const std::uint32_t d = table_.opposite[2 * pab + side];
       if (d == kNoOppositeVertex)
         continue;
+      // Only from its lowest face at p, known from the corners before any search.
+      const std::array<std::uint32_t, 3> own = ascending(p, a, b);
+      if (ascending(p, a, d) < own || ascending(p, b, d) < own)
+        continue;
       const std::uint32_t pad = triangleOnEdge(table_, edgeAcross(table_, pab, b), d);
       const std::uint32_t pbd = triangleOnEdge(table_, edgeAcross(table_, pab, a), d);
-      if (pad == kNone || pbd == kNone || pad < pab || pbd < pab)
+      if (pad == kNone || pbd == kNone)
         continue;
       const std::uint32_t abd = triangleOnEdge(table_, edgeAcross(table_, pab, p), d);
       if (abd == kNone || apart_[abd])
