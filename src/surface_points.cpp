@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "surface_points.h"
 
+#include "chunked_counts.h"
 #include "disjoint_sets.h"
 
 #include <algorithm>
@@ -152,33 +153,52 @@ surfacePoints(const TriangleTable& table,
   result.closed.assign(n, 0);
   result.small.assign(n, 0);
   // The mesh triangles at each point, ascending (as in the point's Delaunay list), from
-  // one pass over the triangles: reading in_mesh through every point's Delaunay list
+  // passes over the triangles: reading in_mesh through every point's Delaunay list
   // instead misses the cache at nearly every one of the dozens of triangles per point.
   // They are numbered among the mesh's own (in the order of the table), so that the
   // components below need arrays of the mesh's size, not the table's (6 times larger).
-  // Huge-page arrays: this runs a dozen times in a closing, each time on fresh memory.
-  LargeArray<std::uint32_t> offsets(std::size_t(n) + 1, 0);
-  std::uint32_t mesh_count = 0;
-  for (std::size_t t = 0; t < triangle_count; ++t)
-    if (in_mesh[t]) {
-      ++mesh_count;
-      for (int k = 0; k < 3; ++k)
-        ++offsets[table.corners[3 * t + k] + 1];
-    }
-  for (std::uint32_t v = 0; v < n; ++v)
-    offsets[v + 1] += offsets[v];
-  LargeArray<std::uint32_t> at(offsets[n]);          // mesh numbers
+  // Every pass is on the threads, the numbering by each chunk of triangles' count of mesh
+  // triangles before it. Huge-page arrays: this runs a dozen times in a closing, each
+  // time on fresh memory.
+  const unsigned int workers = std::max(1u, threads);
+  const std::size_t triangle_chunks =
+      std::min<std::size_t>(workers, triangle_count / 65536 + 1);
+  const auto chunkBegin = [triangle_count, triangle_chunks](std::size_t chunk) {
+    return triangle_count * chunk / triangle_chunks;
+  };
+  std::vector<std::uint32_t> first_number(triangle_chunks + 1, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(triangle_chunks))
+  for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(triangle_chunks); ++chunk) {
+    std::uint32_t count = 0;
+    for (std::size_t t = chunkBegin(chunk); t < chunkBegin(chunk + 1); ++t)
+      count += in_mesh[t] ? 1 : 0;
+    first_number[chunk + 1] = count;
+  }
+  for (std::size_t chunk = 0; chunk < triangle_chunks; ++chunk)
+    first_number[chunk + 1] += first_number[chunk];
+  const std::uint32_t mesh_count = first_number[triangle_chunks];
   LargeArray<std::uint32_t> mesh_triangles(mesh_count); // mesh number -> triangle
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(triangle_chunks))
+  for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(triangle_chunks); ++chunk) {
+    std::uint32_t m = first_number[chunk];
+    for (std::size_t t = chunkBegin(chunk); t < chunkBegin(chunk + 1); ++t)
+      if (in_mesh[t])
+        mesh_triangles[m++] = static_cast<std::uint32_t>(t);
+  }
+  LargeArray<std::uint32_t> offsets;
+  LargeArray<std::uint32_t> at; // mesh numbers
   {
-    LargeArray<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    std::uint32_t m = 0;
-    for (std::size_t t = 0; t < triangle_count; ++t)
-      if (in_mesh[t]) {
-        mesh_triangles[m] = static_cast<std::uint32_t>(t);
-        for (int k = 0; k < 3; ++k)
-          at[fill[table.corners[3 * t + k]]++] = m;
-        ++m;
-      }
+    ChunkedCounts counts(mesh_count, n, workers, [&](std::size_t m, auto add) {
+      for (int k = 0; k < 3; ++k)
+        add(table.corners[3 * std::size_t(mesh_triangles[m]) + k]);
+    });
+    counts.starts(offsets);
+    at.resize(offsets[n]);
+    counts.scatter([&](std::size_t m, auto slot) {
+      for (int k = 0; k < 3; ++k)
+        at[slot(table.corners[3 * std::size_t(mesh_triangles[m]) + k])] =
+            static_cast<std::uint32_t>(m);
+    });
   }
   // Per point, on the threads: whether its link is one cycle, and the pairs of its
   // triangles to join, joined there (the components and their smallest members do not
