@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pocket_tunnels.h"
 
+#include "disjoint_sets.h"
+#include "ordered_blocks.h"
 #include "volume_nodes.h"
 
 #include <algorithm>
@@ -23,35 +25,50 @@ struct LabelComponents {
 };
 
 LabelComponents
-labelComponents(const FaceNeighbours& across, const std::vector<std::uint8_t>& outside)
+labelComponents(const FaceNeighbours& across,
+                const std::vector<std::uint8_t>& outside,
+                unsigned int threads)
 {
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
   LabelComponents c;
-  c.of.assign(nodes, kNone);
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t seed = 0; seed < nodes; ++seed) {
-    if (c.of[seed] != kNone)
-      continue;
-    const std::uint32_t id = static_cast<std::uint32_t>(c.size.size());
-    const std::uint8_t label = outside[seed];
-    c.size.push_back(0);
-    c.label.push_back(label);
-    c.anchored.push_back(0);
-    c.of[seed] = id;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      ++c.size[id];
+  // Joins across the faces between equal labels, on every thread: a set's root is its
+  // lowest node (disjoint_sets.h), whatever the order of the joins.
+  ConcurrentDisjointSets sets(nodes);
+  LargeArray<std::uint8_t> anchors(nodes); // beside an unknown label or, outside, the infinite side
+  c.of.resize(nodes);
+#pragma omp parallel num_threads(static_cast<int>(threads))
+  {
+#pragma omp for schedule(static, 4096)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(nodes); ++i) {
+      const auto v = static_cast<std::uint32_t>(i);
+      const std::uint8_t label = outside[v];
+      std::uint8_t anchor = 0;
       for (const std::uint32_t* w = across.begin(v); w != across.end(v); ++w) {
         if (*w == kBeyond || (*w == kNoCell && label == 1))
-          c.anchored[id] = 1;
-        else if (*w < nodes && outside[*w] == label && c.of[*w] == kNone) {
-          c.of[*w] = id;
-          stack.push_back(*w);
-        }
+          anchor = 1;
+        else if (*w < nodes && *w > v && outside[*w] == label)
+          sets.join(v, *w);
       }
+      anchors[v] = anchor;
     }
+#pragma omp for schedule(static, 4096)
+    for (std::int64_t v = 0; v < static_cast<std::int64_t>(nodes); ++v)
+      c.of[v] = sets.find(static_cast<std::uint32_t>(v));
+  }
+  // Numbered in the order of their lowest node, the root: a node's root is at or before
+  // it, so it is numbered already.
+  for (std::uint32_t v = 0; v < nodes; ++v) {
+    if (c.of[v] == v) {
+      c.of[v] = static_cast<std::uint32_t>(c.size.size());
+      c.size.push_back(0);
+      c.label.push_back(outside[v]);
+      c.anchored.push_back(0);
+    }
+    else {
+      c.of[v] = c.of[c.of[v]];
+    }
+    ++c.size[c.of[v]];
+    c.anchored[c.of[v]] |= anchors[v];
   }
   // The largest component of each label is the region itself, enclosed or not.
   for (std::uint8_t label = 0; label < 2; ++label) {
@@ -82,7 +99,8 @@ labelComponents(const FaceNeighbours& across, const std::vector<std::uint8_t>& o
 std::vector<std::uint8_t>
 pinchedPockets(const LabelComponents& c,
                const LargeArray<std::uint32_t>& node_corners,
-               const std::vector<std::uint8_t>& outside)
+               const std::vector<std::uint8_t>& outside,
+               unsigned int threads)
 {
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
   std::vector<std::uint8_t> pinched(c.size.size(), 0);
@@ -96,13 +114,17 @@ pinchedPockets(const LabelComponents& c,
     return pinched;
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  // On every thread, in any order: the pairs are sorted next.
   std::vector<std::uint64_t> at;
-  for (std::uint32_t v = 0; v < nodes; ++v)
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t corner = node_corners[4 * std::size_t(v) + k];
-      if (std::binary_search(corners.begin(), corners.end(), corner))
-        at.push_back(std::uint64_t(corner) << 32 | v);
-    }
+  for (const std::vector<std::uint64_t>& part : collectInOrderedBlocks<std::vector<std::uint64_t>>(
+           nodes, threads, [&](std::size_t v, std::vector<std::uint64_t>& out) {
+             for (int k = 0; k < 4; ++k) {
+               const std::uint32_t corner = node_corners[4 * v + k];
+               if (std::binary_search(corners.begin(), corners.end(), corner))
+                 out.push_back(std::uint64_t(corner) << 32 | v);
+             }
+           }))
+    at.insert(at.end(), part.begin(), part.end());
   std::sort(at.begin(), at.end());
   for (std::size_t i = 0; i < at.size();) {
     std::size_t j = i;
@@ -128,14 +150,16 @@ PocketReport
 tunnelPockets(const FaceNeighbours& across,
               const LargeArray<std::uint32_t>& node_corners,
               std::vector<std::uint8_t>& outside,
-              std::size_t max_length)
+              std::size_t max_length,
+              unsigned int threads)
 {
+  threads = std::max(1u, threads);
   PocketReport report;
   const std::uint32_t nodes = static_cast<std::uint32_t>(outside.size());
   if (nodes == 0)
     return report;
-  LabelComponents c = labelComponents(across, outside);
-  const std::vector<std::uint8_t> pinched = pinchedPockets(c, node_corners, outside);
+  LabelComponents c = labelComponents(across, outside, threads);
+  const std::vector<std::uint8_t> pinched = pinchedPockets(c, node_corners, outside, threads);
   LargeArray<std::uint32_t> parent(nodes, kNone);
   std::vector<std::uint32_t> queue;
   for (std::uint32_t id = 0; id < c.size.size(); ++id) {

@@ -35,11 +35,12 @@ constexpr std::size_t kPocketTunnelLength = 6;
  * \a across gives each node's neighbours across its faces (volume_nodes.h),
  * \a node_corners the four corners of each node, \a outside the label per node (1:
  * outside). Deterministic: pockets in the order of their lowest node, the search in
- * the order of the faces. */
+ * the order of the faces; the same on any number of \a threads. */
 PocketReport
 tunnelPockets(const FaceNeighbours& across,
               const LargeArray<std::uint32_t>& node_corners,
               std::vector<std::uint8_t>& outside,
-              std::size_t max_length = kPocketTunnelLength);
+              std::size_t max_length = kPocketTunnelLength,
+              unsigned int threads = 1);
 
 } // namespace pcl_ufm

@@ -154,7 +154,8 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
 #pragma omp parallel for schedule(static, 4096) num_threads(workersFor(std::int64_t(nodes)))
       for (std::int64_t i = 0; i < static_cast<std::int64_t>(nodes); ++i)
         cellCorners(table_, node_names_[i], &node_corners[4 * i]);
-      const PocketReport pockets = tunnelPockets(across, node_corners, outside_);
+      const PocketReport pockets = tunnelPockets(
+          across, node_corners, outside_, kPocketTunnelLength, workersFor(std::int64_t(nodes)));
       report.pockets += pockets.pockets;
     }
     report.deep_dents += dentToEveryPoint(

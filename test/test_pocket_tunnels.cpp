@@ -84,4 +84,56 @@ TEST(PocketTunnels, EachLabelsLargestComponentIsNoPocket)
   EXPECT_EQ(outside, (std::vector<std::uint8_t>{0, 0, 1}));
 }
 
+TEST(PocketTunnels, TheSameOnAnyNumberOfThreads)
+{
+  // Cubes of a 40^3 grid as nodes, face to face, the grid's outer faces on the unknown
+  // label; each cube's corners four of its eight grid vertices, so that neighbours share
+  // corners. Scattered labels make hundreds of pockets, some pinched at corners.
+  constexpr std::uint32_t side = 40;
+  const auto node = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+    return (z * side + y) * side + x;
+  };
+  const auto vertex = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+    return (z * (side + 1) + y) * (side + 1) + x;
+  };
+  std::vector<std::uint32_t> side_nodes;
+  pcl_ufm::LargeArray<std::uint32_t> corners;
+  std::vector<std::uint8_t> outside;
+  std::uint32_t state = 12345;
+  for (std::uint32_t z = 0; z < side; ++z)
+    for (std::uint32_t y = 0; y < side; ++y)
+      for (std::uint32_t x = 0; x < side; ++x) {
+        const std::uint32_t v = node(x, y, z);
+        for (const std::uint32_t c :
+             {vertex(x, y, z), vertex(x + 1, y + 1, z), vertex(x + 1, y, z + 1), vertex(x, y + 1, z + 1)})
+          corners.push_back(c);
+        state = state * 1664525u + 1013904223u;
+        outside.push_back(state >> 24 < 40 ? 1 : 0);
+        const std::uint32_t next[3] = {x + 1 < side ? node(x + 1, y, z) : kBeyond,
+                                       y + 1 < side ? node(x, y + 1, z) : kBeyond,
+                                       z + 1 < side ? node(x, y, z + 1) : kBeyond};
+        for (const std::uint32_t w : next) {
+          side_nodes.push_back(v);
+          side_nodes.push_back(w);
+        }
+        if (x == 0 || y == 0 || z == 0) {
+          side_nodes.push_back(kBeyond);
+          side_nodes.push_back(v);
+        }
+      }
+  const pcl_ufm::FaceNeighbours across(side_nodes, outside.size());
+  std::vector<std::uint8_t> one = outside, four = outside;
+  const auto serial = tunnelPockets(across, corners, one, pcl_ufm::kPocketTunnelLength, 1);
+  const auto parallel = tunnelPockets(across, corners, four, pcl_ufm::kPocketTunnelLength, 4);
+  EXPECT_GT(serial.pockets, 100u);
+  EXPECT_GT(serial.dissolved, 0u);
+  EXPECT_GT(serial.tunnelled, 0u);
+  EXPECT_EQ(parallel.pockets, serial.pockets);
+  EXPECT_EQ(parallel.dissolved, serial.dissolved);
+  EXPECT_EQ(parallel.tunnelled, serial.tunnelled);
+  EXPECT_EQ(parallel.flipped, serial.flipped);
+  EXPECT_EQ(four, one);
+  EXPECT_NE(one, outside);
+}
+
 } // namespace
