@@ -96,7 +96,7 @@ closeSurface(const TriangleTable& table,
   // a tetrahedron of its own.
   const bool troubled = closing.unclosed_points > 0 || closing.small_component_points_left > 0;
   const auto settle = [&]() {
-    report.crossing_removed += removeNonManifoldEdges(table, indices, in_mesh);
+    report.crossing_removed += removeNonManifoldEdges(table, indices, in_mesh, threads);
     // Every point a closed fan and no small piece: nothing to absorb (a point on no
     // triangle is not a closed fan).
     if (!troubled)

@@ -668,11 +668,31 @@ closeLargeRegionsByVolume(const TriangleTable& table,
 std::size_t
 removeNonManifoldEdges(const TriangleTable& table,
                        const MatchingIndices& indices,
-                       std::vector<std::uint8_t>& in_mesh)
+                       std::vector<std::uint8_t>& in_mesh,
+                       unsigned int threads)
 {
+  // Removing triangles only lowers the other edges' counts: the edges to fix are among
+  // those with more than two mesh triangles before, found on every thread and fixed in
+  // ascending order, as one pass over all edges fixes them.
+  const auto meshTrianglesOn = [&](std::size_t e) {
+    std::uint32_t count = 0;
+    for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
+      count += in_mesh[table.edge_triangles[i]];
+    return count;
+  };
+  const std::size_t edges = table.edgeCount();
+  std::vector<std::uint32_t> crowded;
+  for (const std::vector<std::uint32_t>& part : collectInOrderedBlocks(
+           edges,
+           edges >= kParallelItems ? std::max(1u, threads) : 1,
+           [&](std::size_t e, std::vector<std::uint32_t>& out) {
+             if (meshTrianglesOn(e) > 2)
+               out.push_back(static_cast<std::uint32_t>(e));
+           }))
+    crowded.insert(crowded.end(), part.begin(), part.end());
   std::size_t removed = 0;
   std::vector<std::uint32_t> on_edge;
-  for (std::size_t e = 0; e < table.edgeCount(); ++e) {
+  for (const std::uint32_t e : crowded) {
     on_edge.clear();
     for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
       if (in_mesh[table.edge_triangles[i]])

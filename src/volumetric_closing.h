@@ -67,10 +67,12 @@ closeLargeRegionsByVolume(const TriangleTable& table,
 
 /** Removes triangles from every edge in more than two mesh triangles until it has two:
  * the cut surface may cross itself at an edge where the closing found no fix. Those not
- * fully matched go first, larger before smaller. Returns how many were removed. */
+ * fully matched go first, larger before smaller; the edges in ascending order. Returns
+ * how many were removed. The same on any number of \a threads. */
 std::size_t
 removeNonManifoldEdges(const TriangleTable& table,
                        const MatchingIndices& indices,
-                       std::vector<std::uint8_t>& in_mesh);
+                       std::vector<std::uint8_t>& in_mesh,
+                       unsigned int threads = 1);
 
 } // namespace pcl_ufm

@@ -167,6 +167,43 @@ TEST(HoleClosing, BacktrackingHandsTheRegionToTheSatSolverAfterItsOwnBudget)
 }
 #endif
 
+TEST(HoleClosing, CrowdedEdgesLoseTheirUnmatchedTrianglesOnAnyNumberOfThreads)
+{
+  // A closed matched mesh with Delaunay triangles added on its edges, no two of them on
+  // one edge: each gives a mesh edge a third triangle, and goes first (unmatched).
+  MatchedMesh mesh(36);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  const auto closed = mesh.in_mesh;
+  const auto& table = mesh.table;
+  std::vector<std::uint8_t> touched(table.edgeCount(), 0);
+  std::size_t added = 0;
+  for (std::uint32_t t = 0; t < table.triangleCount() && added < 200; t += 7) {
+    if (mesh.in_mesh[t])
+      continue;
+    bool free = true, crowds = false;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t e = table.triangle_edges[3 * t + k];
+      std::uint32_t on = 0;
+      for (std::uint32_t i = table.edge_offsets[e]; i < table.edge_offsets[e + 1]; ++i)
+        on += mesh.in_mesh[table.edge_triangles[i]];
+      free = free && !touched[e];
+      crowds = crowds || on == 2;
+    }
+    if (!free || !crowds)
+      continue;
+    mesh.in_mesh[t] = 1;
+    for (int k = 0; k < 3; ++k)
+      touched[table.triangle_edges[3 * t + k]] = 1;
+    ++added;
+  }
+  ASSERT_GT(added, 50u);
+  auto one = mesh.in_mesh, four = mesh.in_mesh;
+  EXPECT_EQ(pcl_ufm::removeNonManifoldEdges(table, mesh.matching->indices(), one, 1), added);
+  EXPECT_EQ(pcl_ufm::removeNonManifoldEdges(table, mesh.matching->indices(), four, 4), added);
+  EXPECT_EQ(one, closed);
+  EXPECT_EQ(four, closed);
+}
+
 TEST(HoleClosing, TinyConvexCloudsAreClosed)
 {
   // Corners of an irregular box, of a perturbed octahedron, and a tetrahedron: too few
