@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "large_array.h"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -19,11 +21,11 @@ class ChunkedCounts {
   ChunkedCounts(std::size_t count, std::uint32_t buckets, unsigned int threads, Entries entries)
   : count_(count)
   , chunks_(std::max<std::size_t>(1, std::min<std::size_t>(threads, count / 65536 + 1)))
-  , next_(chunks_, std::vector<std::uint32_t>(std::size_t(buckets) + 1, 0))
+  , next_(chunks_, LargeArray<std::uint32_t>(std::size_t(buckets) + 1, 0))
   {
 #pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(chunks_))
     for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunks_); ++chunk) {
-      std::vector<std::uint32_t>& counts = next_[chunk];
+      LargeArray<std::uint32_t>& counts = next_[chunk];
       for (std::size_t item = begin(chunk); item < begin(chunk + 1); ++item)
         entries(item, [&counts](std::uint32_t bucket) { ++counts[bucket]; });
     }
@@ -51,7 +53,7 @@ class ChunkedCounts {
   {
 #pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(chunks_))
     for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunks_); ++chunk) {
-      std::vector<std::uint32_t>& next = next_[chunk];
+      LargeArray<std::uint32_t>& next = next_[chunk];
       for (std::size_t item = begin(chunk); item < begin(chunk + 1); ++item)
         place(item, [&next](std::uint32_t bucket) { return next[bucket]++; });
     }
@@ -66,7 +68,8 @@ class ChunkedCounts {
 
   std::size_t count_;
   std::size_t chunks_;
-  std::vector<std::vector<std::uint32_t>> next_; ///< per chunk: each bucket's next slot
+  /// per chunk: each bucket's next slot (huge pages: a bucket per point, fresh each time)
+  std::vector<LargeArray<std::uint32_t>> next_;
 };
 
 } // namespace pcl_ufm

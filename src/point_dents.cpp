@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "point_dents.h"
 
+#include "chunked_counts.h"
 #include "delaunay_cells.h"
 #include "volume_nodes.h"
 
@@ -113,29 +114,33 @@ dentToEveryPoint(const TriangleTable& table,
                  const FaceNeighbours& across,
                  const LargeArray<std::uint32_t>& node,
                  const std::vector<std::uint32_t>& node_names,
-                 std::vector<std::uint8_t>& outside)
+                 std::vector<std::uint8_t>& outside,
+                 unsigned int threads)
 {
+  threads = std::max(1u, threads);
   const std::size_t nodes = outside.size();
   const Labels labels(table, node, node_names, outside);
-  // Band triangles at each large point.
+  // Band triangles at each large point, in band order: a stable counting sort on every
+  // thread.
   const std::uint32_t n = table.vertex_count;
-  // Huge pages for the arrays over the points and the band: fresh at every batch.
-  LargeArray<std::uint32_t> offsets(n + 1, 0);
-  for (const std::uint32_t t : band_triangles)
-    for (int k = 0; k < 3; ++k)
-      if (large[table.corners[3 * t + k]])
-        ++offsets[table.corners[3 * t + k] + 1];
-  for (std::uint32_t v = 0; v < n; ++v)
-    offsets[v + 1] += offsets[v];
-  LargeArray<std::uint32_t> at(offsets[n]);
+  LargeArray<std::uint32_t> offsets;
+  LargeArray<std::uint32_t> at;
   {
-    LargeArray<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::uint32_t i = 0; i < band_triangles.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t v = table.corners[3 * band_triangles[i] + k];
-        if (large[v])
-          at[fill[v]++] = i;
-      }
+    const auto corner = [&](std::size_t i, int k) {
+      return table.corners[3 * std::size_t(band_triangles[i]) + k];
+    };
+    ChunkedCounts counts(band_triangles.size(), n, threads, [&](std::size_t i, auto add) {
+      for (int k = 0; k < 3; ++k)
+        if (large[corner(i, k)])
+          add(corner(i, k));
+    });
+    counts.starts(offsets);
+    at.resize(offsets[n]);
+    counts.scatter([&](std::size_t i, auto slot) {
+      for (int k = 0; k < 3; ++k)
+        if (large[corner(i, k)])
+          at[slot(corner(i, k))] = static_cast<std::uint32_t>(i);
+    });
   }
   const auto besideCount = [&](std::uint32_t cell, std::uint8_t other) {
     int count = 0;

@@ -28,7 +28,8 @@ constexpr int kDentPaths = 16;
  * Points with none stay off. Returns how many points a path reached. The nodes are the labelled tetrahedra: \a node per
  * tetrahedron name (or kNoCell), \a node_names the inverse, \a side_nodes the two sides
  * of each of \a band_triangles (volume_nodes.h), \a across the nodes' neighbours
- * across those faces, \a outside the label per node. */
+ * across those faces, \a outside the label per node. The same on any number of
+ * \a threads. */
 std::size_t
 dentToEveryPoint(const TriangleTable& table,
                  const std::vector<std::uint8_t>& large,
@@ -37,6 +38,7 @@ dentToEveryPoint(const TriangleTable& table,
                  const FaceNeighbours& across,
                  const LargeArray<std::uint32_t>& node,
                  const std::vector<std::uint32_t>& node_names,
-                 std::vector<std::uint8_t>& outside);
+                 std::vector<std::uint8_t>& outside,
+                 unsigned int threads = 1);
 
 } // namespace pcl_ufm

@@ -16,6 +16,7 @@
 #include "surface_points.h"
 #include "volume_nodes.h"
 
+#include "/tmp/ttimer.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -159,7 +160,8 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
       report.pockets += pockets.pockets;
     }
     report.deep_dents += dentToEveryPoint(
-        table_, large_, band_triangles_, side_nodes_, across, node_, node_names_, outside_);
+        table_, large_, band_triangles_, side_nodes_, across, node_, node_names_, outside_,
+        workersFor(static_cast<std::int64_t>(band_triangles_.size())));
   }
   replaceTriangles(report);
   report.repair_flips += makeInterfaceManifold(
@@ -408,8 +410,14 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
 void
 VolumeLabeller::replaceTriangles(VolumetricReport& report)
 {
-  // The faces between the labels replace the triangles at the region's points.
-  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+  // The faces between the labels replace the triangles at the region's points (each
+  // band triangle once: on every thread, each writing its own).
+  TTimer trp("v.replace");
+  const std::int64_t faces = static_cast<std::int64_t>(band_triangles_.size());
+  std::size_t added = 0, removed = 0;
+#pragma omp parallel for schedule(static, 4096) num_threads(workersFor(faces)) \
+    reduction(+ : added, removed)
+  for (std::int64_t i = 0; i < faces; ++i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];
     if (!large_[c[0]] && !large_[c[1]] && !large_[c[2]])
@@ -419,16 +427,19 @@ VolumeLabeller::replaceTriangles(VolumetricReport& report)
     const bool out_b = b == kNoCell || outside_[b];
     const std::uint8_t now = out_a != out_b ? 1 : 0;
     if (now && !in_mesh_[t])
-      ++report.added_triangles;
+      ++added;
     if (!now && in_mesh_[t])
-      ++report.removed_triangles;
+      ++removed;
     in_mesh_[t] = now;
   }
+  report.added_triangles += added;
+  report.removed_triangles += removed;
 }
 
 void
 VolumeLabeller::reset()
 {
+  TTimer trs("v.reset");
   for (const std::uint32_t name : node_names_)
     node_[name] = kNoCell;
   for (const std::uint32_t v : region_)
