@@ -16,7 +16,6 @@
 #include "surface_points.h"
 #include "volume_nodes.h"
 
-#include "/tmp/ttimer.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -412,7 +411,6 @@ VolumeLabeller::replaceTriangles(VolumetricReport& report)
 {
   // The faces between the labels replace the triangles at the region's points (each
   // band triangle once: on every thread, each writing its own).
-  TTimer trp("v.replace");
   const std::int64_t faces = static_cast<std::int64_t>(band_triangles_.size());
   std::size_t added = 0, removed = 0;
 #pragma omp parallel for schedule(static, 4096) num_threads(workersFor(faces)) \
@@ -439,7 +437,6 @@ VolumeLabeller::replaceTriangles(VolumetricReport& report)
 void
 VolumeLabeller::reset()
 {
-  TTimer trs("v.reset");
   for (const std::uint32_t name : node_names_)
     node_[name] = kNoCell;
   for (const std::uint32_t v : region_)
