@@ -38,15 +38,20 @@ claimMark(std::uint8_t& mark, std::uint8_t bit)
 }
 
 /** The parts of collectInOrderedBlocks joined in order (each freed once copied). */
-inline std::vector<std::uint32_t>
-joinBlocks(std::vector<std::vector<std::uint32_t>> parts)
+template <class Part>
+Part
+joinBlocks(std::vector<Part> parts)
 {
   if (parts.size() == 1)
     return std::move(parts[0]);
-  std::vector<std::uint32_t> joined;
-  for (std::vector<std::uint32_t>& part : parts) {
+  std::size_t total = 0;
+  for (const Part& part : parts)
+    total += part.size();
+  Part joined;
+  joined.reserve(total);
+  for (Part& part : parts) {
     joined.insert(joined.end(), part.begin(), part.end());
-    std::vector<std::uint32_t>().swap(part);
+    Part().swap(part);
   }
   return joined;
 }

@@ -115,16 +115,14 @@ pinchedPockets(const LabelComponents& c,
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   // On every thread, in any order: the pairs are sorted next.
-  std::vector<std::uint64_t> at;
-  for (const std::vector<std::uint64_t>& part : collectInOrderedBlocks<std::vector<std::uint64_t>>(
-           nodes, threads, [&](std::size_t v, std::vector<std::uint64_t>& out) {
-             for (int k = 0; k < 4; ++k) {
-               const std::uint32_t corner = node_corners[4 * v + k];
-               if (std::binary_search(corners.begin(), corners.end(), corner))
-                 out.push_back(std::uint64_t(corner) << 32 | v);
-             }
-           }))
-    at.insert(at.end(), part.begin(), part.end());
+  std::vector<std::uint64_t> at = joinBlocks(collectInOrderedBlocks<std::vector<std::uint64_t>>(
+      nodes, threads, [&](std::size_t v, std::vector<std::uint64_t>& out) {
+        for (int k = 0; k < 4; ++k) {
+          const std::uint32_t corner = node_corners[4 * v + k];
+          if (std::binary_search(corners.begin(), corners.end(), corner))
+            out.push_back(std::uint64_t(corner) << 32 | v);
+        }
+      }));
   std::sort(at.begin(), at.end());
   for (std::size_t i = 0; i < at.size();) {
     std::size_t j = i;

@@ -3,6 +3,7 @@
 
 #include "chunked_counts.h"
 #include "disjoint_sets.h"
+#include "ordered_blocks.h"
 
 #include <algorithm>
 #include <numeric>
@@ -157,34 +158,19 @@ surfacePoints(const TriangleTable& table,
   // instead misses the cache at nearly every one of the dozens of triangles per point.
   // They are numbered among the mesh's own (in the order of the table), so that the
   // components below need arrays of the mesh's size, not the table's (6 times larger).
-  // Every pass is on the threads, the numbering by each chunk of triangles' count of mesh
-  // triangles before it. Huge-page arrays: this runs a dozen times in a closing, each
-  // time on fresh memory.
+  // Every pass is on the threads: the mesh triangles listed in ordered blocks, then
+  // sorted into the points' lists by a stable counting sort. Huge-page arrays: this runs
+  // a dozen times in a closing, each time on fresh memory.
   const unsigned int workers = std::max(1u, threads);
-  const std::size_t triangle_chunks =
-      std::min<std::size_t>(workers, triangle_count / 65536 + 1);
-  const auto chunkBegin = [triangle_count, triangle_chunks](std::size_t chunk) {
-    return triangle_count * chunk / triangle_chunks;
-  };
-  std::vector<std::uint32_t> first_number(triangle_chunks + 1, 0);
-#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(triangle_chunks))
-  for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(triangle_chunks); ++chunk) {
-    std::uint32_t count = 0;
-    for (std::size_t t = chunkBegin(chunk); t < chunkBegin(chunk + 1); ++t)
-      count += in_mesh[t] ? 1 : 0;
-    first_number[chunk + 1] = count;
-  }
-  for (std::size_t chunk = 0; chunk < triangle_chunks; ++chunk)
-    first_number[chunk + 1] += first_number[chunk];
-  const std::uint32_t mesh_count = first_number[triangle_chunks];
-  LargeArray<std::uint32_t> mesh_triangles(mesh_count); // mesh number -> triangle
-#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(triangle_chunks))
-  for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(triangle_chunks); ++chunk) {
-    std::uint32_t m = first_number[chunk];
-    for (std::size_t t = chunkBegin(chunk); t < chunkBegin(chunk + 1); ++t)
-      if (in_mesh[t])
-        mesh_triangles[m++] = static_cast<std::uint32_t>(t);
-  }
+  const LargeArray<std::uint32_t> mesh_triangles = // mesh number -> triangle
+      joinBlocks(collectInOrderedBlocks<LargeArray<std::uint32_t>>(
+          triangle_count,
+          std::min<std::size_t>(workers, triangle_count / 65536 + 1),
+          [&in_mesh](std::size_t t, LargeArray<std::uint32_t>& out) {
+            if (in_mesh[t])
+              out.push_back(static_cast<std::uint32_t>(t));
+          }));
+  const auto mesh_count = static_cast<std::uint32_t>(mesh_triangles.size());
   LargeArray<std::uint32_t> offsets;
   LargeArray<std::uint32_t> at; // mesh numbers
   {

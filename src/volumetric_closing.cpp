@@ -689,15 +689,13 @@ removeNonManifoldEdges(const TriangleTable& table,
     return count;
   };
   const std::size_t edges = table.edgeCount();
-  std::vector<std::uint32_t> crowded;
-  for (const std::vector<std::uint32_t>& part : collectInOrderedBlocks(
-           edges,
-           edges >= kParallelItems ? std::max(1u, threads) : 1,
-           [&](std::size_t e, std::vector<std::uint32_t>& out) {
-             if (meshTrianglesOn(e) > 2)
-               out.push_back(static_cast<std::uint32_t>(e));
-           }))
-    crowded.insert(crowded.end(), part.begin(), part.end());
+  const std::vector<std::uint32_t> crowded = joinBlocks(collectInOrderedBlocks(
+      edges,
+      edges >= kParallelItems ? std::max(1u, threads) : 1,
+      [&](std::size_t e, std::vector<std::uint32_t>& out) {
+        if (meshTrianglesOn(e) > 2)
+          out.push_back(static_cast<std::uint32_t>(e));
+      }));
   std::size_t removed = 0;
   std::vector<std::uint32_t> on_edge;
   for (const std::uint32_t e : crowded) {
