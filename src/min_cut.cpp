@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
 
 namespace pcl_ufm {
 
@@ -20,43 +19,8 @@ MinCut::addTerminal(std::uint32_t node, double source, double sink)
 }
 
 void
-MinCut::placeArcs()
-{
-  for (std::size_t i = 0; i < nodes_; ++i)
-    first_[i + 1] += first_[i];
-  const std::size_t arcs = first_[nodes_];
-  // Zeros: an arc counted but never added stays empty (no residual, never followed).
-  head_.resize(arcs, 0);
-  sister_.resize(arcs, 0);
-  residual_.resize(arcs, 0.0);
-  fill_.assign(first_.begin(), first_.end() - 1);
-  arcs_placed_ = true;
-}
-
-void
-MinCut::addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward)
-{
-  if (!arcs_placed_)
-    placeArcs();
-  if (fill_[a] >= first_[a + 1] || fill_[b] >= first_[b + 1])
-    throw std::logic_error("MinCut::addEdge: an edge that countEdge did not count");
-  const std::uint32_t ab = fill_[a]++, ba = fill_[b]++;
-  head_[ab] = b;
-  head_[ba] = a;
-  sister_[ab] = ba;
-  sister_[ba] = ab;
-  residual_[ab] = forward;
-  residual_[ba] = backward;
-}
-
-void
 MinCut::build()
 {
-  // No edge at all: the offsets are still counts (all zero).
-  if (!arcs_placed_)
-    placeArcs();
-  LargeArray<std::uint32_t>().swap(fill_);
-
   parent_.assign(nodes_, kFree);
   in_sink_tree_.assign(nodes_, 0);
   stamp_.assign(nodes_, 0);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "chunked_counts.h"
 #include "large_array.h"
 
 #include <cstdint>
@@ -18,20 +19,44 @@ class MinCut {
   /** Capacities from the source to \a node and from \a node to the sink (added up). */
   void
   addTerminal(std::uint32_t node, double source, double sink);
-  /** The edges come in two passes over the same edges in the same order: countEdge
-   * for each, then addEdge for each. The arcs are then placed where they belong as they
-   * come, with no list of edges beside them (in the volume's closing at 1M points, a
-   * list of 64 MB beside the arcs at a batch's peak). */
+  /** Every edge at once, on \a threads: \a edge(i, a, b, forward, backward) tells
+   * whether item i of \a count is an edge and, where it is, gives its nodes and its
+   * capacities, \a forward from a to b and \a backward from b to a (it is asked twice
+   * per item, and must answer the same). Each node's arcs lie in the order of the items
+   * (a stable counting sort), so the cut does not depend on \a threads. Once, before
+   * solve(). */
+  template <typename Edge>
   void
-  countEdge(std::uint32_t a, std::uint32_t b)
+  setEdges(std::size_t count, unsigned int threads, Edge edge)
   {
-    ++first_[a + 1];
-    ++first_[b + 1];
+    ChunkedCounts arcs_at(count, static_cast<std::uint32_t>(nodes_), threads,
+                          [&edge](std::size_t i, auto add) {
+                            std::uint32_t a, b;
+                            double forward, backward;
+                            if (edge(i, a, b, forward, backward)) {
+                              add(a);
+                              add(b);
+                            }
+                          });
+    arcs_at.starts(first_);
+    const std::size_t arcs = first_[nodes_];
+    head_.resize(arcs);
+    sister_.resize(arcs);
+    residual_.resize(arcs);
+    arcs_at.scatter([this, &edge](std::size_t i, auto slot) {
+      std::uint32_t a, b;
+      double forward, backward;
+      if (!edge(i, a, b, forward, backward))
+        return;
+      const std::uint32_t ab = slot(a), ba = slot(b);
+      head_[ab] = b;
+      head_[ba] = a;
+      sister_[ab] = ba;
+      sister_[ba] = ab;
+      residual_[ab] = forward;
+      residual_[ba] = backward;
+    });
   }
-  /** An edge with capacity \a forward from a to b and \a backward from b to a (counted
-   * before, in this order). */
-  void
-  addEdge(std::uint32_t a, std::uint32_t b, double forward, double backward);
 
   /** Computes a maximum flow; returns its value. Call once, after every edge. */
   double
@@ -50,8 +75,6 @@ class MinCut {
   static constexpr std::int32_t kOrphan = -3;
 
   void
-  placeArcs();
-  void
   build();
   void
   augment(std::uint32_t middle);
@@ -66,11 +89,7 @@ class MinCut {
   LargeArray<double> terminal_; ///< source minus sink residual, per node
   double flow_ = 0.0;
 
-  /** nodes + 1: arcs of node i are first_[i]..; before placeArcs, arcs counted at node
-   * i - 1. */
-  LargeArray<std::uint32_t> first_;
-  LargeArray<std::uint32_t> fill_;   ///< per node while edges come: its next arc
-  bool arcs_placed_ = false;
+  LargeArray<std::uint32_t> first_; ///< nodes + 1: arcs of node i are first_[i]..
   LargeArray<std::uint32_t> head_;   ///< per arc
   LargeArray<std::uint32_t> sister_; ///< per arc: its reverse
   LargeArray<double> residual_;      ///< per arc

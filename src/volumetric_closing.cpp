@@ -357,35 +357,42 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
   const std::size_t nodes = node_names_.size();
   std::vector<std::int8_t> fronts = frontSides();
   MinCut graph(nodes);
-  // The graph's edges: the faces off the mesh between two nodes, counted first, as
-  // MinCut asks.
-  const auto isEdge = [this](std::size_t i) {
-    return !in_mesh_[band_triangles_[i]] && side_nodes_[2 * i] < kBeyond &&
-           side_nodes_[2 * i + 1] < kBeyond;
-  };
-  for (std::size_t i = 0; i < band_triangles_.size(); ++i)
-    if (isEdge(i))
-      graph.countEdge(side_nodes_[2 * i], side_nodes_[2 * i + 1]);
-  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+  // The faces off the mesh between two nodes are the graph's edges (on every thread);
+  // those from a node to the infinite cell tie it to the outside.
+  const auto faceCost = [this](std::size_t i) {
     const std::uint32_t t = band_triangles_[i];
     const std::uint32_t* c = &table_.corners[3 * t];
+    const double ratio = static_cast<double>(table_.size[t]) / typical_;
+    double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
+                                       : kLargestFaceCost;
+    cost *= 1.0 - 0.25 * std::min<int>(indices_.absolute(t), 2);
+    // A face at a closed point beyond the region would break its fan: as costly as
+    // going against a surface triangle's side.
+    for (int k = 0; k < 3; ++k)
+      if (!large_[c[k]] && !open_[c[k]])
+        cost = kMatchedSideWeight;
+    return cost;
+  };
+  graph.setEdges(band_triangles_.size(),
+                 static_cast<unsigned int>(
+                     workersFor(static_cast<std::int64_t>(band_triangles_.size()))),
+                 [&](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
+                     double& backward) {
+                   a = side_nodes_[2 * i];
+                   b = side_nodes_[2 * i + 1];
+                   if (in_mesh_[band_triangles_[i]] || a >= kBeyond || b >= kBeyond)
+                     return false;
+                   forward = backward = faceCost(i);
+                   return true;
+                 });
+  for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
+    const std::uint32_t t = band_triangles_[i];
     const std::uint32_t a = side_nodes_[2 * i], b = side_nodes_[2 * i + 1];
     if (!in_mesh_[t]) {
-      const double ratio = static_cast<double>(table_.size[t]) / typical_;
-      double cost = std::isfinite(ratio) ? std::min(ratio * ratio, kLargestFaceCost)
-                                         : kLargestFaceCost;
-      cost *= 1.0 - 0.25 * std::min<int>(indices_.absolute(t), 2);
-      // A face at a closed point beyond the region would break its fan: as costly as
-      // going against a surface triangle's side.
-      for (int k = 0; k < 3; ++k)
-        if (!large_[c[k]] && !open_[c[k]])
-          cost = kMatchedSideWeight;
-      if (isEdge(i))
-        graph.addEdge(a, b, cost, cost);
-      else if (a == kNoCell && b < kBeyond)
-        graph.addTerminal(b, cost, 0.0);
+      if (a == kNoCell && b < kBeyond)
+        graph.addTerminal(b, faceCost(i), 0.0);
       else if (b == kNoCell && a < kBeyond)
-        graph.addTerminal(a, cost, 0.0);
+        graph.addTerminal(a, faceCost(i), 0.0);
     }
     const int front = fronts[i];
     if (front == kBehindALayer)

@@ -39,6 +39,10 @@ foreach(name ${PCL_UFM_TESTS})
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${PCL_UFM_WARNINGS})
   target_link_libraries(${name} PRIVATE pcl_ufm_test_support GTest::Main)
+  # Some tests run the private headers' parallel loops (min_cut.h) themselves.
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(${name} PRIVATE OpenMP::OpenMP_CXX)
+  endif()
   target_compile_definitions(${name} PRIVATE
     PCL_UFM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 namespace {
@@ -80,6 +81,22 @@ boostFlow(const RandomGraph& g)
       boost::make_iterator_property_map(colour.begin(), index), index, g.nodes, g.nodes + 1);
 }
 
+/** The graph's edges into \a cut, on \a threads. */
+void
+setEdges(pcl_ufm::MinCut& cut, const RandomGraph& g, unsigned int threads = 1)
+{
+  cut.setEdges(g.edges.size(), threads,
+               [&g](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
+                    double& backward) {
+                 const RandomGraph::Edge& e = g.edges[i];
+                 a = e.a;
+                 b = e.b;
+                 forward = e.forward;
+                 backward = e.backward;
+                 return true;
+               });
+}
+
 TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
 {
   for (std::uint32_t seed = 1; seed <= 60; ++seed) {
@@ -88,10 +105,7 @@ TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
     pcl_ufm::MinCut cut(g.nodes);
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
-    for (const auto& e : g.edges)
-      cut.countEdge(e.a, e.b);
-    for (const auto& e : g.edges)
-      cut.addEdge(e.a, e.b, e.forward, e.backward);
+    setEdges(cut, g);
     const double flow = cut.solve();
     // The capacity of the cut the labels make: source links into the sink side, sink
     // links out of the source side, edges from the source side to the sink side.
@@ -115,25 +129,23 @@ TEST(MinCut, ChainIsCutAtItsWeakestLink)
   pcl_ufm::MinCut cut(4);
   cut.addTerminal(0, 5.0, 0.0);
   cut.addTerminal(3, 0.0, 5.0);
-  cut.countEdge(0, 1);
-  cut.countEdge(1, 2);
-  cut.countEdge(2, 3);
-  cut.addEdge(0, 1, 4.0, 0.0);
-  cut.addEdge(1, 2, 1.5, 0.0);
-  cut.addEdge(2, 3, 3.0, 0.0);
+  // Item 1 is no edge: skipped, with nothing of it in the graph.
+  const std::array<std::array<double, 4>, 4> chain = {
+      {{0, 1, 4.0, 0.0}, {0, 0, 0.0, 0.0}, {1, 2, 1.5, 0.0}, {2, 3, 3.0, 0.0}}};
+  cut.setEdges(chain.size(), 1,
+               [&chain](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
+                        double& backward) {
+                 a = static_cast<std::uint32_t>(chain[i][0]);
+                 b = static_cast<std::uint32_t>(chain[i][1]);
+                 forward = chain[i][2];
+                 backward = chain[i][3];
+                 return i != 1;
+               });
   EXPECT_DOUBLE_EQ(cut.solve(), 1.5);
   EXPECT_TRUE(cut.onSourceSide(0));
   EXPECT_TRUE(cut.onSourceSide(1));
   EXPECT_FALSE(cut.onSourceSide(2));
   EXPECT_FALSE(cut.onSourceSide(3));
-}
-
-TEST(MinCut, AnEdgeThatWasNotCountedIsRefused)
-{
-  pcl_ufm::MinCut cut(3);
-  cut.countEdge(0, 1);
-  cut.addEdge(0, 1, 1.0, 1.0);
-  EXPECT_THROW(cut.addEdge(1, 2, 1.0, 1.0), std::logic_error);
 }
 
 TEST(MinCut, BothTerminalsOnOneNodeCancel)
@@ -148,28 +160,31 @@ TEST(MinCut, BothTerminalsOnOneNodeCancel)
 
 namespace {
 
-TEST(MinCut, SameGraphSameCut)
+TEST(MinCut, SameGraphSameCutOnAnyNumberOfThreads)
 {
-  const RandomGraph g = randomGraph(3000, 9000, 7);
+  // Edges enough for the arcs to be placed in several chunks (one per thread, from
+  // 65,536 items): the same flow to the last bit, and the same sides.
+  const RandomGraph g = randomGraph(60000, 200000, 7);
   std::vector<std::vector<bool>> sides;
-  for (int run = 0; run < 4; ++run) {
-    std::vector<std::vector<double>> noise(run); // a different heap each run
+  std::vector<double> flows;
+  for (unsigned int threads = 1; threads <= 4; ++threads) {
+    std::vector<std::vector<double>> noise(threads); // a different heap each run
     for (auto& v : noise)
-      v.resize(1000 + 777 * run);
+      v.resize(1000 + 777 * threads);
     pcl_ufm::MinCut cut(g.nodes);
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
-    for (const auto& e : g.edges)
-      cut.countEdge(e.a, e.b);
-    for (const auto& e : g.edges)
-      cut.addEdge(e.a, e.b, e.forward, e.backward);
-    cut.solve();
+    setEdges(cut, g, threads);
+    flows.push_back(cut.solve());
     sides.emplace_back();
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       sides.back().push_back(cut.onSourceSide(i));
   }
-  for (int run = 1; run < 4; ++run)
-    EXPECT_EQ(sides[run], sides[0]) << "run " << run;
+  EXPECT_GT(flows[0], 0.0);
+  for (std::size_t run = 1; run < sides.size(); ++run) {
+    EXPECT_EQ(flows[run], flows[0]) << (run + 1) << " threads";
+    EXPECT_EQ(sides[run], sides[0]) << (run + 1) << " threads";
+  }
 }
 
 } // namespace
