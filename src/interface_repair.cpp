@@ -2,6 +2,7 @@
 #include "interface_repair.h"
 
 #include "delaunay_cells.h"
+#include "ordered_blocks.h"
 #include "surface_points.h"
 
 #include <algorithm>
@@ -15,16 +16,19 @@ makeInterfaceManifold(const TriangleTable& table,
                       const LargeArray<std::uint32_t>& node,
                       const std::vector<std::uint32_t>& node_names,
                       std::vector<std::uint8_t>& outside,
-                      std::vector<std::uint8_t>& in_mesh)
+                      std::vector<std::uint8_t>& in_mesh,
+                      unsigned int threads)
 {
   const std::uint32_t n = table.vertex_count;
-  std::vector<std::uint32_t> queue;
+  // The region's points that are no closed disc, ascending: found on every thread.
+  std::vector<std::uint32_t> queue = joinBlocks(collectInOrderedBlocks(
+      n, std::max(1u, threads), [&](std::size_t v, std::vector<std::uint32_t>& out) {
+        if (large[v] && !isClosedDisc(table, in_mesh, static_cast<std::uint32_t>(v)))
+          out.push_back(static_cast<std::uint32_t>(v));
+      }));
   std::vector<std::uint8_t> queued(n, 0);
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (large[v] && !isClosedDisc(table, in_mesh, v)) {
-      queue.push_back(v);
-      queued[v] = 1;
-    }
+  for (const std::uint32_t v : queue)
+    queued[v] = 1;
   std::size_t flips = 0;
   // A node's tetrahedron: its four faces and the corner opposite each.
   struct Cell {

@@ -20,7 +20,8 @@ namespace pcl_ufm {
  * faces touched among equals, then the lowest node). Each flip adds at least one closed
  * disc, so this ends. \a in_mesh is kept equal to the interface on the faces with a
  * large corner; others are left as they are. Deterministic (points in order, then a
- * queue). Returns the number of flips. */
+ * queue; the points to start from are found on \a threads). Returns the number of
+ * flips. */
 std::size_t
 makeInterfaceManifold(const TriangleTable& table,
                       const MatchingIndices& indices,
@@ -28,6 +29,7 @@ makeInterfaceManifold(const TriangleTable& table,
                       const LargeArray<std::uint32_t>& node,
                       const std::vector<std::uint32_t>& node_names,
                       std::vector<std::uint8_t>& outside,
-                      std::vector<std::uint8_t>& in_mesh);
+                      std::vector<std::uint8_t>& in_mesh,
+                      unsigned int threads = 1);
 
 } // namespace pcl_ufm

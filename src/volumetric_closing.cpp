@@ -164,7 +164,7 @@ VolumeLabeller::label(const std::vector<std::uint32_t>& points, VolumetricReport
   }
   replaceTriangles(report);
   report.repair_flips += makeInterfaceManifold(
-      table_, indices_, large_, node_, node_names_, outside_, in_mesh_);
+      table_, indices_, large_, node_, node_names_, outside_, in_mesh_, threads_);
   // Outward sides for the batches after this one and the final orientation: the
   // labels' at the faces between them. Each band triangle and point is listed once: on
   // every thread, each writing its own entry.
