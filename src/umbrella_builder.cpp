@@ -74,7 +74,32 @@ UmbrellaBuilder::build(const std::vector<LinkEdge>& queue,
   }
   for (const std::uint32_t slot : node_slots_)
     slot_key_[slot] = kEmptySlot;
-  const auto m = static_cast<std::uint32_t>(node_slots_.size());
+  carve(k, static_cast<std::uint32_t>(node_slots_.size()), umbrella);
+}
+
+void
+UmbrellaBuilder::buildNumbered(const std::vector<LinkEdge>& queue,
+                               std::uint32_t nodes,
+                               std::vector<std::uint32_t>& umbrella)
+{
+  umbrella.clear();
+  const auto k = static_cast<std::uint32_t>(queue.size());
+  if (k < 3)
+    return;
+  endpoints_.resize(2 * k);
+  degree_.assign(nodes, 0);
+  for (std::uint32_t p = 0; p < k; ++p) {
+    endpoints_[2 * p] = queue[p].a;
+    endpoints_[2 * p + 1] = queue[p].b;
+    ++degree_[queue[p].a];
+    ++degree_[queue[p].b];
+  }
+  carve(k, nodes, umbrella);
+}
+
+void
+UmbrellaBuilder::carve(std::uint32_t k, std::uint32_t m, std::vector<std::uint32_t>& umbrella)
+{
   incidence_offsets_.assign(m + 1, 0);
   for (std::uint32_t node = 0; node < m; ++node)
     incidence_offsets_[node + 1] = incidence_offsets_[node] + degree_[node];

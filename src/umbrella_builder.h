@@ -30,8 +30,16 @@ class UmbrellaBuilder {
    *                  ascending; empty when no cycle survives */
   void
   build(const std::vector<LinkEdge>& queue, std::vector<std::uint32_t>& umbrella);
+  /** The same, with the link's nodes numbered already: a and b of each queue entry are
+   * below \a nodes (any numbering gives the same umbrella). */
+  void
+  buildNumbered(const std::vector<LinkEdge>& queue,
+                std::uint32_t nodes,
+                std::vector<std::uint32_t>& umbrella);
 
  private:
+  void
+  carve(std::uint32_t k, std::uint32_t m, std::vector<std::uint32_t>& umbrella);
   void
   removeEdge(std::uint32_t position);
   void

@@ -58,13 +58,26 @@ struct Workspace {
 /** Builds the umbrella of v from the candidates in \a entries, in their sorted order;
  * returns false when nothing survives. On success, entries[umbrella[i]] are the kept. */
 bool
-buildFromEntries(const TriangleTable& table, std::uint32_t v, Workspace& work)
+buildFromEntries(const TriangleTable& table,
+                 std::uint32_t v,
+                 const LinkNumbering& link,
+                 Workspace& work)
 {
   std::sort(work.entries.begin(), work.entries.end());
   work.queue.resize(work.entries.size());
-  for (std::size_t i = 0; i < work.entries.size(); ++i)
-    table.otherCorners(work.entries[i].triangle, v, work.queue[i].a, work.queue[i].b);
-  work.builder.build(work.queue, work.umbrella);
+  const std::uint32_t nodes = link.nodes[v];
+  if (nodes > 0) {
+    for (std::size_t i = 0; i < work.entries.size(); ++i) {
+      const std::uint32_t s = work.entries[i].slot;
+      work.queue[i] = {link.ends[2 * s], link.ends[2 * s + 1]};
+    }
+    work.builder.buildNumbered(work.queue, nodes, work.umbrella);
+  }
+  else {
+    for (std::size_t i = 0; i < work.entries.size(); ++i)
+      table.otherCorners(work.entries[i].triangle, v, work.queue[i].a, work.queue[i].b);
+    work.builder.build(work.queue, work.umbrella);
+  }
   return !work.umbrella.empty();
 }
 
@@ -72,6 +85,38 @@ int
 threadCount(unsigned int threads)
 {
   return threads == 0 ? 1 : static_cast<int>(threads);
+}
+
+/** A point not (yet) in the link being numbered. */
+constexpr std::uint32_t kUnnumbered = 0xffffffffu;
+
+/** Numbers the link of v in \a link (slots in order, each end numbered when first
+ * met), with \a local (kUnnumbered for every point, as it is left) and \a met as
+ * scratch. */
+void
+numberLink(const TriangleTable& table,
+           std::uint32_t v,
+           LinkNumbering& link,
+           std::vector<std::uint32_t>& local,
+           std::vector<std::uint32_t>& met)
+{
+  met.clear();
+  bool fits = true;
+  for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s) {
+    std::uint32_t ends[2];
+    table.otherCorners(table.vertex_triangles[s], v, ends[0], ends[1]);
+    for (int e = 0; e < 2; ++e) {
+      if (local[ends[e]] == kUnnumbered) {
+        local[ends[e]] = static_cast<std::uint32_t>(met.size());
+        met.push_back(ends[e]);
+      }
+      fits = fits && local[ends[e]] <= 0xff;
+      link.ends[2 * s + e] = static_cast<std::uint8_t>(local[ends[e]]);
+    }
+  }
+  link.nodes[v] = fits ? static_cast<std::uint16_t>(met.size()) : 0;
+  for (const std::uint32_t w : met)
+    local[w] = kUnnumbered;
 }
 
 } // namespace
@@ -103,6 +148,8 @@ UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
                                         unsigned int threads)
 {
   const std::uint32_t n = table_.vertex_count;
+  link_.ends.resize(2 * table_.vertex_triangles.size());
+  link_.nodes.resize(n);
   in_umbrella_.assign(table_.vertex_triangles.size(), 0);
   std::vector<std::uint8_t> outcome(n, 0); // 0 first set, 1 fallback, 2 none
   const bool gabriel_first = candidates == InitialCandidates::gabriel_with_fallback;
@@ -110,9 +157,11 @@ UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
 #pragma omp parallel num_threads(threadCount(threads))
   {
     Workspace work;
+    std::vector<std::uint32_t> local(n, kUnnumbered), met;
 #pragma omp for schedule(dynamic, 256)
     for (std::int64_t vertex = 0; vertex < static_cast<std::int64_t>(n); ++vertex) {
       const auto v = static_cast<std::uint32_t>(vertex);
+      numberLink(table_, v, link_, local, met);
       const std::uint32_t begin = table_.vertex_offsets[v];
       const std::uint32_t end = table_.vertex_offsets[v + 1];
       bool built = false;
@@ -124,7 +173,7 @@ UmbrellaMatching::buildInitialUmbrellas(InitialCandidates candidates,
             continue;
           work.entries.push_back({shapeKey(t), t, s});
         }
-        built = buildFromEntries(table_, v, work);
+        built = buildFromEntries(table_, v, link_, work);
         if (built) {
           for (const std::uint32_t i : work.umbrella)
             in_umbrella_[work.entries[i].slot] = 1;
@@ -177,7 +226,7 @@ UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int
         work.entries.push_back({key, t, s});
       }
       // A rebuild that yields nothing keeps the previous umbrella.
-      if (!buildFromEntries(table_, v, work))
+      if (!buildFromEntries(table_, v, link_, work))
         continue;
       // Own slots only: no other thread reads or writes them during this phase.
       std::size_t kept = 0;
@@ -414,6 +463,7 @@ void
 UmbrellaMatching::releaseUmbrellas()
 {
   LargeArray<std::uint8_t>().swap(in_umbrella_);
+  link_ = LinkNumbering();
   std::vector<std::uint32_t>().swap(colour_);
   LargeArray<std::uint8_t>().swap(edge_mark_);
   LargeArray<std::uint8_t>().swap(triangle_mark_);

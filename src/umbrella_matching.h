@@ -13,6 +13,16 @@
 
 namespace pcl_ufm {
 
+/** Each point's link (the other corners of its Delaunay triangles) numbered once, when
+ * the initial umbrellas are built, for every build after: per slot of
+ * TriangleTable::vertex_triangles its two ends' numbers in the link, per point the
+ * number of link nodes (0 where they do not fit in a byte: that point's ends are looked
+ * up and numbered at each build). The numbering does not change an umbrella. */
+struct LinkNumbering {
+  LargeArray<std::uint8_t> ends;   ///< 2 per slot
+  LargeArray<std::uint16_t> nodes; ///< per point
+};
+
 /** The umbrellas of all points and the matching loop over them (../ALGORITHM.md
  * sections 4, 6, 7): initial umbrellas by size, then Jacobi iterations that rebuild the
  * umbrella of every point that is not fully matched, with the four-level removal queue,
@@ -118,6 +128,7 @@ class UmbrellaMatching {
   static constexpr std::uint32_t kNoColour = 0xffffffffu;
 
   const TriangleTable& table_;
+  LinkNumbering link_;
   LargeArray<std::uint8_t> in_umbrella_; ///< huge pages: 20 MB at a million points
   MatchingIndices indices_;
   std::vector<std::uint8_t> matched_;

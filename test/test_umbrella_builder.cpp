@@ -138,7 +138,8 @@ TEST(UmbrellaBuilder, LargeLinksAndVertexNumbersDoNotChangeTheUmbrella)
 {
   // Random link graphs of 3 to 400 edges (so that the builder's table of vertex numbers
   // grows, shrinks and is reused): the kept positions are the same after the vertices
-  // are renumbered by any bijection, huge numbers included.
+  // are renumbered by any bijection, huge numbers included, and when the nodes come
+  // numbered already.
   std::mt19937 random(11);
   UmbrellaBuilder builder;
   std::size_t kept_some = 0;
@@ -165,6 +166,14 @@ TEST(UmbrellaBuilder, LargeLinksAndVertexNumbersDoNotChangeTheUmbrella)
     builder.build(queue, plain);
     builder.build(renamed, relabelled);
     EXPECT_EQ(plain, relabelled) << "round " << round;
+    // Numbered already (by the bijection, with numbers beyond that no edge uses, as a
+    // point's link numbering has where the candidates are a subset): the same.
+    std::vector<LinkEdge> numbered;
+    for (const LinkEdge& e : queue)
+      numbered.push_back({name[e.a], name[e.b]});
+    std::vector<std::uint32_t> given;
+    builder.buildNumbered(numbered, nodes + 5, given);
+    EXPECT_EQ(plain, given) << "round " << round;
     // What the builder keeps is one cycle of the queue's edges.
     if (!plain.empty()) {
       ++kept_some;

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The matching loop's umbrellas on a Delaunay table (../ALGORITHM.md sections 3 and 7).
+#include "delaunay_backend.h"
+#include "triangle_table.h"
+#include "umbrella_builder.h"
+#include "umbrella_matching.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace {
+
+/** Whether the link edges (a, b) make one cycle through each of their nodes once. */
+bool
+isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
+{
+  if (edges.size() < 3)
+    return false;
+  std::map<std::uint32_t, std::vector<std::uint32_t>> next;
+  for (const auto& [a, b] : edges) {
+    next[a].push_back(b);
+    next[b].push_back(a);
+  }
+  for (const auto& [node, ends] : next)
+    if (ends.size() != 2)
+      return false;
+  // Walk from the first node: one cycle visits every node before it returns.
+  std::set<std::uint32_t> seen;
+  std::uint32_t previous = next.begin()->first, here = next.begin()->second[0];
+  seen.insert(previous);
+  while (seen.insert(here).second) {
+    const std::vector<std::uint32_t>& ends = next[here];
+    const std::uint32_t after = ends[0] == previous ? ends[1] : ends[0];
+    previous = here;
+    here = after;
+  }
+  return seen.size() == next.size() && here == next.begin()->first;
+}
+
+TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
+{
+  // 600 points on a sphere and its centre: every sphere point is a Delaunay neighbour of
+  // the centre, whose link (600 nodes) is too large for the numbering made once per
+  // point, so its umbrellas are built by numbering them each time. Every point's
+  // umbrella, the centre's too, is one cycle of its link.
+  constexpr int kSpherePoints = 600;
+  std::vector<double> xyz;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < kSpherePoints; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / kSpherePoints;
+    const double r = std::sqrt(1.0 - z * z);
+    xyz.insert(xyz.end(), {r * std::cos(golden * i), r * std::sin(golden * i), z});
+  }
+  xyz.insert(xyz.end(), {0.01, 0.02, 0.03});
+  const std::uint32_t centre = kSpherePoints;
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+  pcl_ufm::TriangleTable table;
+  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  std::set<std::uint32_t> centre_link;
+  for (std::uint32_t s = table.vertex_offsets[centre]; s < table.vertex_offsets[centre + 1];
+       ++s) {
+    std::uint32_t a, b;
+    table.otherCorners(table.vertex_triangles[s], centre, a, b);
+    centre_link.insert({a, b});
+  }
+  ASSERT_GT(centre_link.size(), 256u);
+
+  // The initial umbrellas from all Delaunay triangles are those the builder carves from
+  // each point's triangles by size, largest removed first (no geometric index), with the
+  // link's ends given as point numbers.
+  {
+    pcl_ufm::UmbrellaMatching matching(table);
+    matching.buildInitialUmbrellas(pcl_ufm::InitialCandidates::all_delaunay, 2);
+    pcl_ufm::UmbrellaBuilder builder;
+    std::vector<std::uint32_t> order, kept;
+    std::vector<pcl_ufm::LinkEdge> queue;
+    for (std::uint32_t v = 0; v <= centre; ++v) {
+      order.assign(table.vertex_triangles.begin() + table.vertex_offsets[v],
+                   table.vertex_triangles.begin() + table.vertex_offsets[v + 1]);
+      std::sort(order.begin(), order.end(), [&table](std::uint32_t a, std::uint32_t b) {
+        return table.size[a] != table.size[b] ? table.size[a] > table.size[b] : a < b;
+      });
+      queue.clear();
+      for (const std::uint32_t t : order) {
+        pcl_ufm::LinkEdge edge;
+        table.otherCorners(t, v, edge.a, edge.b);
+        queue.push_back(edge);
+      }
+      builder.build(queue, kept);
+      std::set<std::uint32_t> expected, built;
+      for (const std::uint32_t position : kept)
+        expected.insert(order[position]);
+      for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1]; ++s)
+        if (matching.inUmbrella()[s])
+          built.insert(table.vertex_triangles[s]);
+      EXPECT_EQ(built, expected) << "point " << v;
+    }
+  }
+  // From the Gabriel triangles (few at the centre) and from all of them (the centre's
+  // whole link), then after the iterations.
+  for (const auto candidates : {pcl_ufm::InitialCandidates::gabriel_with_fallback,
+                                pcl_ufm::InitialCandidates::all_delaunay}) {
+    pcl_ufm::UmbrellaMatching matching(table);
+    matching.buildInitialUmbrellas(candidates, 2);
+    for (int stage = 0; stage < 2; ++stage) {
+      for (std::uint32_t v = 0; v <= centre; ++v) {
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> umbrella;
+        for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
+             ++s)
+          if (matching.inUmbrella()[s]) {
+            std::uint32_t a, b;
+            table.otherCorners(table.vertex_triangles[s], v, a, b);
+            umbrella.emplace_back(a, b);
+          }
+        EXPECT_TRUE(isOneCycle(umbrella)) << "point " << v << " after stage " << stage;
+      }
+      matching.iterate(100, pcl_ufm::Schedule::coloured, 2);
+    }
+  }
+}
+
+} // namespace
