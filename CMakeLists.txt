@@ -69,6 +69,7 @@ add_library(pcl_ufm_core OBJECT
   src/nearest_neighbours.cpp
   src/point_normals.cpp
   src/geometric_index.cpp
+  src/colour_classes.cpp
   src/umbrella_matching.cpp
   src/orientation.cpp
   src/hole_closing.cpp

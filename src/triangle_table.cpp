@@ -168,6 +168,7 @@ buildEdgeLists(TriangleTable& table, unsigned int threads)
     }
   }
   table.edge_offsets[edge_count] = first_side[n];
+  table.vertex_edges = std::move(first_edge);
 }
 
 } // namespace

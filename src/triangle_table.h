@@ -38,6 +38,10 @@ struct TriangleTable {
   LargeArray<std::uint32_t> vertex_offsets;   ///< vertex_count + 1 entries
   LargeArray<std::uint32_t> vertex_triangles; ///< 3 * triangle count entries
 
+  /** vertex_count + 1 entries: the edges (a, b) of vertex a with a < b are
+   * vertex_edges[a] .. vertex_edges[a + 1] - 1, by ascending b. */
+  LargeArray<std::uint32_t> vertex_edges;
+
   // --- per edge e (a < b): the triangles on it, ascending ---
   LargeArray<std::uint32_t> edge_vertices;  ///< 2e, 2e + 1
   LargeArray<std::uint32_t> edge_offsets;   ///< edge count + 1 entries

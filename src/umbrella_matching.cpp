@@ -354,36 +354,6 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
   return to_rebuild;
 }
 
-std::vector<std::vector<std::uint32_t>>
-UmbrellaMatching::colourClasses(const std::vector<std::uint32_t>& points)
-{
-  // Greedy colouring of the Delaunay neighbour graph restricted to \a points, in
-  // ascending point order: deterministic, and no two neighbours share a class.
-  colour_.resize(table_.vertex_count, kNoColour);
-  std::vector<std::vector<std::uint32_t>> classes;
-  std::vector<std::uint8_t> taken;
-  for (const std::uint32_t v : points) {
-    taken.assign(classes.size() + 1, 0);
-    for (std::uint32_t s = table_.vertex_offsets[v]; s < table_.vertex_offsets[v + 1];
-         ++s) {
-      const std::uint32_t* c = &table_.corners[3 * table_.vertex_triangles[s]];
-      for (int k = 0; k < 3; ++k)
-        if (c[k] != v && colour_[c[k]] != kNoColour)
-          taken[colour_[c[k]]] = 1;
-    }
-    std::uint32_t colour = 0;
-    while (taken[colour])
-      ++colour;
-    if (colour == classes.size())
-      classes.emplace_back();
-    classes[colour].push_back(v);
-    colour_[v] = colour;
-  }
-  for (const std::uint32_t v : points)
-    colour_[v] = kNoColour;
-  return classes;
-}
-
 void
 UmbrellaMatching::iterate(int maximum_iterations,
                           Schedule schedule,
@@ -419,7 +389,7 @@ UmbrellaMatching::iterate(int maximum_iterations,
     if (schedule == Schedule::jacobi)
       classes.push_back(to_rebuild);
     else
-      classes = colourClasses(to_rebuild);
+      classes = colouring_.classes(table_, to_rebuild);
     // Each class is rebuilt from one snapshot, then the indices are brought up to date
     // before the next (Jacobi: one class of all points).
     bool any_change = false;
@@ -464,7 +434,7 @@ UmbrellaMatching::releaseUmbrellas()
 {
   LargeArray<std::uint8_t>().swap(in_umbrella_);
   link_ = LinkNumbering();
-  std::vector<std::uint32_t>().swap(colour_);
+  colouring_ = GreedyColouring();
   LargeArray<std::uint8_t>().swap(edge_mark_);
   LargeArray<std::uint8_t>().swap(triangle_mark_);
   LargeArray<std::uint8_t>().swap(point_mark_);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "colour_classes.h"
 #include "matching_indices.h"
 #include "progress_reporter.h"
 #include "triangle_table.h"
@@ -121,11 +122,6 @@ class UmbrellaMatching {
   /** The levels below the matching indices: geometric index, then size descending. */
   std::uint64_t
   shapeKey(std::uint32_t t) const;
-  /** Splits \a points into classes without two Delaunay neighbours in one class. */
-  std::vector<std::vector<std::uint32_t>>
-  colourClasses(const std::vector<std::uint32_t>& points);
-
-  static constexpr std::uint32_t kNoColour = 0xffffffffu;
 
   const TriangleTable& table_;
   LinkNumbering link_;
@@ -137,7 +133,7 @@ class UmbrellaMatching {
   LargeArray<std::uint8_t> edge_mark_, triangle_mark_, point_mark_;
   bool yield_own_picks_ = false;
   const std::vector<std::uint8_t>* geometric_index_ = nullptr;
-  std::vector<std::uint32_t> colour_; ///< scratch of colourClasses, kNoColour between
+  GreedyColouring colouring_;
 };
 
 } // namespace pcl_ufm

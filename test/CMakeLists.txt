@@ -12,6 +12,7 @@ target_link_libraries(pcl_ufm_test_support PUBLIC pcl_ufm pcl_ufm_sample_support
 set(PCL_UFM_TESTS
   test_umbrella_builder
   test_umbrella_matching
+  test_colour_classes
   test_matching_indices
   test_triangle_table
   test_nearest_neighbours
