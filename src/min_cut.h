@@ -19,21 +19,20 @@ class MinCut {
   /** Capacities from the source to \a node and from \a node to the sink (added up). */
   void
   addTerminal(std::uint32_t node, double source, double sink);
-  /** Every edge at once, on \a threads: \a edge(i, a, b, forward, backward) tells
-   * whether item i of \a count is an edge and, where it is, gives its nodes and its
-   * capacities, \a forward from a to b and \a backward from b to a (it is asked twice
-   * per item, and must answer the same). Each node's arcs lie in the order of the items
-   * (a stable counting sort), so the cut does not depend on \a threads. Once, before
-   * solve(). */
-  template <typename Edge>
+  /** Every edge at once, on \a threads: \a ends(i, a, b) tells whether item i of
+   * \a count is an edge and, where it is, gives its nodes (it is asked twice per item,
+   * and must answer the same); \a capacities(i, forward, backward) gives an edge's
+   * capacities, \a forward from a to b and \a backward from b to a (asked once, when its
+   * arcs are placed). Each node's arcs lie in the order of the items (a stable counting
+   * sort), so the cut does not depend on \a threads. Once, before solve(). */
+  template <typename Ends, typename Capacities>
   void
-  setEdges(std::size_t count, unsigned int threads, Edge edge)
+  setEdges(std::size_t count, unsigned int threads, Ends ends, Capacities capacities)
   {
     ChunkedCounts arcs_at(count, static_cast<std::uint32_t>(nodes_), threads,
-                          [&edge](std::size_t i, auto add) {
+                          [&ends](std::size_t i, auto add) {
                             std::uint32_t a, b;
-                            double forward, backward;
-                            if (edge(i, a, b, forward, backward)) {
+                            if (ends(i, a, b)) {
                               add(a);
                               add(b);
                             }
@@ -43,18 +42,16 @@ class MinCut {
     head_.resize(arcs);
     sister_.resize(arcs);
     residual_.resize(arcs);
-    arcs_at.scatter([this, &edge](std::size_t i, auto slot) {
+    arcs_at.scatter([this, &ends, &capacities](std::size_t i, auto slot) {
       std::uint32_t a, b;
-      double forward, backward;
-      if (!edge(i, a, b, forward, backward))
+      if (!ends(i, a, b))
         return;
       const std::uint32_t ab = slot(a), ba = slot(b);
       head_[ab] = b;
       head_[ba] = a;
       sister_[ab] = ba;
       sister_[ba] = ab;
-      residual_[ab] = forward;
-      residual_[ba] = backward;
+      capacities(i, residual_[ab], residual_[ba]);
     });
   }
 

@@ -376,14 +376,13 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
   graph.setEdges(band_triangles_.size(),
                  static_cast<unsigned int>(
                      workersFor(static_cast<std::int64_t>(band_triangles_.size()))),
-                 [&](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
-                     double& backward) {
+                 [this](std::size_t i, std::uint32_t& a, std::uint32_t& b) {
                    a = side_nodes_[2 * i];
                    b = side_nodes_[2 * i + 1];
-                   if (in_mesh_[band_triangles_[i]] || a >= kBeyond || b >= kBeyond)
-                     return false;
+                   return !in_mesh_[band_triangles_[i]] && a < kBeyond && b < kBeyond;
+                 },
+                 [&faceCost](std::size_t i, double& forward, double& backward) {
                    forward = backward = faceCost(i);
-                   return true;
                  });
   for (std::size_t i = 0; i < band_triangles_.size(); ++i) {
     const std::uint32_t t = band_triangles_[i];

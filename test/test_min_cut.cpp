@@ -85,16 +85,18 @@ boostFlow(const RandomGraph& g)
 void
 setEdges(pcl_ufm::MinCut& cut, const RandomGraph& g, unsigned int threads = 1)
 {
-  cut.setEdges(g.edges.size(), threads,
-               [&g](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
-                    double& backward) {
-                 const RandomGraph::Edge& e = g.edges[i];
-                 a = e.a;
-                 b = e.b;
-                 forward = e.forward;
-                 backward = e.backward;
-                 return true;
-               });
+  cut.setEdges(
+      g.edges.size(),
+      threads,
+      [&g](std::size_t i, std::uint32_t& a, std::uint32_t& b) {
+        a = g.edges[i].a;
+        b = g.edges[i].b;
+        return true;
+      },
+      [&g](std::size_t i, double& forward, double& backward) {
+        forward = g.edges[i].forward;
+        backward = g.edges[i].backward;
+      });
 }
 
 TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
@@ -132,15 +134,18 @@ TEST(MinCut, ChainIsCutAtItsWeakestLink)
   // Item 1 is no edge: skipped, with nothing of it in the graph.
   const std::array<std::array<double, 4>, 4> chain = {
       {{0, 1, 4.0, 0.0}, {0, 0, 0.0, 0.0}, {1, 2, 1.5, 0.0}, {2, 3, 3.0, 0.0}}};
-  cut.setEdges(chain.size(), 1,
-               [&chain](std::size_t i, std::uint32_t& a, std::uint32_t& b, double& forward,
-                        double& backward) {
-                 a = static_cast<std::uint32_t>(chain[i][0]);
-                 b = static_cast<std::uint32_t>(chain[i][1]);
-                 forward = chain[i][2];
-                 backward = chain[i][3];
-                 return i != 1;
-               });
+  cut.setEdges(
+      chain.size(),
+      1,
+      [&chain](std::size_t i, std::uint32_t& a, std::uint32_t& b) {
+        a = static_cast<std::uint32_t>(chain[i][0]);
+        b = static_cast<std::uint32_t>(chain[i][1]);
+        return i != 1;
+      },
+      [&chain](std::size_t i, double& forward, double& backward) {
+        forward = chain[i][2];
+        backward = chain[i][3];
+      });
   EXPECT_DOUBLE_EQ(cut.solve(), 1.5);
   EXPECT_TRUE(cut.onSourceSide(0));
   EXPECT_TRUE(cut.onSourceSide(1));
