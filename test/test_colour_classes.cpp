@@ -3,6 +3,7 @@
 // over each point's Delaunay neighbours.
 #include "colour_classes.h"
 #include "delaunay_backend.h"
+#include "test_support.h"
 #include "triangle_table.h"
 
 #include <gtest/gtest.h>
@@ -54,11 +55,7 @@ plainGreedy(const pcl_ufm::TriangleTable& table, const std::vector<std::uint32_t
 TEST(GreedyColouring, ThePlainGreedyColouringOnRandomSubsets)
 {
   std::mt19937 random(3);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<double> xyz(3 * 3000);
-  for (double& c : xyz)
-    c = unit(random);
-  const pcl_ufm::TriangleTable table = tableOf(xyz);
+  const pcl_ufm::TriangleTable table = tableOf(pcl_ufm::test::uniformCube(3000, random));
   pcl_ufm::GreedyColouring colouring; // reused: its scratch must be clean between calls
   for (const double share : {1.0, 0.5, 0.1}) {
     std::bernoulli_distribution keep(share);

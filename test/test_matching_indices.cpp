@@ -2,6 +2,7 @@
 // The matching indices on hand-built umbrellas (../ALGORITHM.md section 5).
 #include "delaunay_backend.h"
 #include "matching_indices.h"
+#include "test_support.h"
 #include "triangle_table.h"
 
 #include <gtest/gtest.h>
@@ -162,10 +163,7 @@ TEST(MatchingIndices, TheSameOnAnyThreadCount)
   // chunks per thread) with random umbrella slots: every index, on 1 and on 3 threads,
   // and each triangle's absolute index the count of its picked corners.
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<double> xyz(3 * 4000);
-  for (double& c : xyz)
-    c = unit(random);
+  const std::vector<double> xyz = pcl_ufm::test::uniformCube(4000, random);
   pcl_ufm::DelaunayFaces faces;
   std::string error;
   ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;

@@ -129,5 +129,15 @@ canonical(std::vector<Triangle> triangles)
   return triangles;
 }
 
+std::vector<double>
+uniformCube(std::size_t count, std::mt19937& random)
+{
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> xyz(3 * count);
+  for (double& c : xyz)
+    c = unit(random);
+  return xyz;
+}
+
 } // namespace test
 } // namespace pcl_ufm

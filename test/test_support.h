@@ -7,6 +7,7 @@
 #include <pcl_ufm/mesh_topology.h>
 #include <pcl_ufm/reconstruct_surface.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ viewOf(const std::vector<float>& xyz);
 /** The points of a side x side x side integer grid (every cube's corners cospherical). */
 std::vector<float>
 integerGrid(int side);
+
+/** x y z doubles of \a count points uniform in the cube [-1, 1]^3, drawn from \a random
+ * (which the caller may go on drawing from). */
+std::vector<double>
+uniformCube(std::size_t count, std::mt19937& random);
 
 /** Runs reconstructSurface on a flat array with \a parameters. */
 std::vector<Triangle>

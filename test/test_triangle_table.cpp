@@ -2,6 +2,7 @@
 // Delaunay extraction and the flat triangle tables.
 #include "delaunay_backend.h"
 #include "delaunay_cells.h"
+#include "test_support.h"
 #include "triangle_table.h"
 
 #include <gtest/gtest.h>
@@ -17,11 +18,7 @@ std::vector<double>
 randomPoints(std::size_t count, std::uint32_t seed)
 {
   std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<double> xyz(3 * count);
-  for (double& c : xyz)
-    c = unit(random);
-  return xyz;
+  return pcl_ufm::test::uniformCube(count, random);
 }
 
 TEST(DelaunayBackend, TetrahedronHasFourFaces)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The matching loop's umbrellas on a Delaunay table (../ALGORITHM.md sections 3 and 7).
 #include "delaunay_backend.h"
+#include "surface_points.h"
 #include "triangle_table.h"
 #include "umbrella_builder.h"
 #include "umbrella_matching.h"
@@ -9,37 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 namespace {
-
-/** Whether the link edges (a, b) make one cycle through each of their nodes once. */
-bool
-isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
-{
-  if (edges.size() < 3)
-    return false;
-  std::map<std::uint32_t, std::vector<std::uint32_t>> next;
-  for (const auto& [a, b] : edges) {
-    next[a].push_back(b);
-    next[b].push_back(a);
-  }
-  for (const auto& [node, ends] : next)
-    if (ends.size() != 2)
-      return false;
-  // Walk from the first node: one cycle visits every node before it returns.
-  std::set<std::uint32_t> seen;
-  std::uint32_t previous = next.begin()->first, here = next.begin()->second[0];
-  seen.insert(previous);
-  while (seen.insert(here).second) {
-    const std::vector<std::uint32_t>& ends = next[here];
-    const std::uint32_t after = ends[0] == previous ? ends[1] : ends[0];
-    previous = here;
-    here = after;
-  }
-  return seen.size() == next.size() && here == next.begin()->first;
-}
 
 TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
 {
@@ -108,6 +81,7 @@ TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
                                 pcl_ufm::InitialCandidates::all_delaunay}) {
     pcl_ufm::UmbrellaMatching matching(table);
     matching.buildInitialUmbrellas(candidates, 2);
+    std::vector<std::uint32_t> ends; // isOneCycle's scratch
     for (int stage = 0; stage < 2; ++stage) {
       for (std::uint32_t v = 0; v <= centre; ++v) {
         std::vector<std::pair<std::uint32_t, std::uint32_t>> umbrella;
@@ -118,7 +92,8 @@ TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
             table.otherCorners(table.vertex_triangles[s], v, a, b);
             umbrella.emplace_back(a, b);
           }
-        EXPECT_TRUE(isOneCycle(umbrella)) << "point " << v << " after stage " << stage;
+        EXPECT_TRUE(pcl_ufm::isOneCycle(umbrella, ends))
+            << "point " << v << " after stage " << stage;
       }
       matching.iterate(100, pcl_ufm::Schedule::coloured, 2);
     }
