@@ -146,7 +146,7 @@ runPipeline(const PointView& points,
 
   UsablePoints usable;
   std::string error;
-  if (!collectUsablePoints(points, indices, usable, error))
+  if (!collectUsablePoints(points, indices, usable, error, threads))
     return fail(statistics, Failure::invalid_indices, error);
   statistics.input_points = usable.input_points;
   statistics.skipped_points = usable.skipped_points;

@@ -24,7 +24,8 @@ bool
 collectUsablePoints(const PointView& points,
                     const std::vector<int>* indices,
                     UsablePoints& usable,
-                    std::string& error)
+                    std::string& error,
+                    unsigned int threads)
 {
   usable = UsablePoints();
   const std::size_t considered = indices ? indices->size() : points.count;
@@ -73,7 +74,7 @@ collectUsablePoints(const PointView& points,
     for (int c = 0; c < 3; ++c)
       xyz[3 * i + c] = p[c];
   }
-  const std::vector<std::uint32_t> order = mortonOrder(xyz.data(), finite.size());
+  const std::vector<std::uint32_t> order = mortonOrder(xyz.data(), finite.size(), threads);
   std::vector<std::uint32_t> source_index;
   source_index.reserve(order.size());
   usable.xyz.reserve(xyz.size());

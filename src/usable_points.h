@@ -27,12 +27,14 @@ struct UsablePoints {
   }
 };
 
-/** Collects the usable points of \a points (restricted to \a indices when given).
- * Returns false with \a error set when an index is out of range or repeated. */
+/** Collects the usable points of \a points (restricted to \a indices when given), the
+ * same for any \a threads. Returns false with \a error set when an index is out of
+ * range or repeated. */
 bool
 collectUsablePoints(const PointView& points,
                     const std::vector<int>* indices,
                     UsablePoints& usable,
-                    std::string& error);
+                    std::string& error,
+                    unsigned int threads = 1);
 
 } // namespace pcl_ufm

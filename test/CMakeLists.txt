@@ -26,6 +26,7 @@ set(PCL_UFM_TESTS
   test_min_cut
   test_pocket_tunnels
   test_disjoint_sets
+  test_spatial_order
   test_orientation
   test_mesh_quality
   test_reconstruction_shapes
