@@ -253,10 +253,11 @@ UmbrellaMatching::rebuild(const std::vector<std::uint32_t>& points, unsigned int
   return changed_points;
 }
 
-std::vector<std::uint32_t>
+void
 UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
                             bool independent,
-                            unsigned int threads)
+                            unsigned int threads,
+                            std::vector<std::uint32_t>& listed)
 {
   // Every step refreshes entries that no other item of the same step writes. Every
   // list is deduplicated by marks claimed atomically: each entry is listed once, by
@@ -325,7 +326,9 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
   }
 
   // Points that see a changed index: their matched state may change, and if unmatched
-  // their removal queue did.
+  // their removal queue did. Their state is judged once, when the iteration ends: a
+  // point's inputs change only where it is listed, so its state then is the one it had
+  // when last listed.
   const std::vector<std::uint32_t> points = joinBlocks(collectInOrderedBlocks(
       triangles.size(), workers,
       [this, &triangles, &input_changed](std::size_t i, std::vector<std::uint32_t>& out) {
@@ -337,21 +340,7 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
             out.push_back(v);
         }
       }));
-  std::vector<std::uint8_t> now(points.size());
-#pragma omp parallel for schedule(static, 1024) num_threads(workers)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(points.size()); ++i) {
-    now[i] = isFullyMatched(points[i]) ? 1 : 0;
-    point_mark_[points[i]] = 0;
-  }
-  std::vector<std::uint32_t> to_rebuild;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::uint32_t v = points[i];
-    matched_count_ = matched_count_ - matched_[v] + now[i];
-    matched_[v] = now[i];
-    if (!now[i])
-      to_rebuild.push_back(v);
-  }
-  return to_rebuild;
+  listed.insert(listed.end(), points.begin(), points.end());
 }
 
 void
@@ -368,7 +357,8 @@ UmbrellaMatching::iterate(int maximum_iterations,
 
   std::size_t best_matched = matched_count_;
   int iterations_without_growth = 0;
-  std::vector<std::uint8_t> pending(n, 0);
+  std::vector<std::uint32_t> listed;
+  std::vector<std::uint8_t> now;
   while (true) {
     if (matched_count_ == n) {
       stop_reason = StopReason::all_matched;
@@ -393,26 +383,31 @@ UmbrellaMatching::iterate(int maximum_iterations,
     // Each class is rebuilt from one snapshot, then the indices are brought up to date
     // before the next (Jacobi: one class of all points).
     bool any_change = false;
-    std::vector<std::uint32_t> next;
+    listed.clear();
     for (const std::vector<std::uint32_t>& points : classes) {
       const std::vector<std::uint32_t> changed_points = rebuild(points, threads);
       rebuilt_umbrellas += points.size();
       any_change = any_change || !changed_points.empty();
-      for (const std::uint32_t v :
-           propagate(changed_points, schedule == Schedule::coloured, threads))
-        if (!pending[v]) {
-          pending[v] = 1;
-          next.push_back(v);
-        }
+      propagate(changed_points, schedule == Schedule::coloured, threads, listed);
     }
     ++iterations;
+    // The listed points' matched state, and the unmatched ones rebuilt next, ascending.
+    now.resize(listed.size());
+    const int workers = listed.size() >= kParallelPropagatePoints ? threadCount(threads) : 1;
+#pragma omp parallel for schedule(static, 1024) num_threads(workers)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(listed.size()); ++i) {
+      now[i] = isFullyMatched(listed[i]) ? 1 : 0;
+      point_mark_[listed[i]] = 0;
+    }
     to_rebuild.clear();
-    std::sort(next.begin(), next.end());
-    for (const std::uint32_t v : next) {
-      pending[v] = 0;
-      if (!matched_[v])
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      const std::uint32_t v = listed[i];
+      matched_count_ = matched_count_ - matched_[v] + now[i];
+      matched_[v] = now[i];
+      if (!now[i])
         to_rebuild.push_back(v);
     }
+    std::sort(to_rebuild.begin(), to_rebuild.end());
     matched_per_iteration.push_back(matched_count_);
     if (!any_change) {
       stop_reason = StopReason::no_change;

@@ -108,15 +108,17 @@ class UmbrellaMatching {
   std::vector<std::uint32_t>
   rebuild(const std::vector<std::uint32_t>& points, unsigned int threads);
   /** Brings the indices up to date after \a changed_points changed their umbrellas and
-   * returns the unmatched points whose inputs changed (the next ones to rebuild), each
-   * once, in an order that may vary from run to run (iterate sorts what it gathers).
-   * \a independent: no two of the points share a triangle (one colour class), so that
-   * their triangles can be refreshed in parallel. The indices, and the set returned, do
-   * not depend on the thread count. */
-  std::vector<std::uint32_t>
+   * appends to \a listed the points whose inputs changed (their matched state may have,
+   * and if unmatched they are the next ones to rebuild) that are not listed yet: each
+   * point once until iterate clears point_mark_, in an order that may vary from run to
+   * run (iterate sorts them). \a independent: no two of the points share a triangle (one
+   * colour class), so that their triangles can be refreshed in parallel. The indices,
+   * and the set listed, do not depend on the thread count. */
+  void
   propagate(const std::vector<std::uint32_t>& changed_points,
             bool independent,
-            unsigned int threads);
+            unsigned int threads,
+            std::vector<std::uint32_t>& listed);
   bool
   isFullyMatched(std::uint32_t v) const;
   /** The levels below the matching indices: geometric index, then size descending. */
@@ -129,7 +131,8 @@ class UmbrellaMatching {
   MatchingIndices indices_;
   std::vector<std::uint8_t> matched_;
   std::size_t matched_count_ = 0;
-  // propagate()'s marks (all 0 between calls): touched edges, triangles, points.
+  // propagate()'s marks: touched edges and triangles (0 between calls), and points
+  // listed (0 between iterations).
   LargeArray<std::uint8_t> edge_mark_, triangle_mark_, point_mark_;
   bool yield_own_picks_ = false;
   const std::vector<std::uint8_t>* geometric_index_ = nullptr;

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The matching loop's umbrellas on a Delaunay table (../ALGORITHM.md sections 3 and 7).
 #include "delaunay_backend.h"
+#include "matching_indices.h"
 #include "surface_points.h"
 #include "triangle_table.h"
 #include "umbrella_builder.h"
 #include "umbrella_matching.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -98,6 +100,62 @@ TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
       matching.iterate(100, pcl_ufm::Schedule::coloured, 2);
     }
   }
+}
+
+TEST(UmbrellaMatching, MatchedStatesAndIndicesAreThoseOfTheUmbrellasAfterAnyIteration)
+{
+  // A noisy bumpy sphere leaves many points unmatched for several iterations. After
+  // each number of iterations, under both schedules, every point's matched state and
+  // every index is what the final umbrellas give when computed afresh: the loop judges
+  // a point once per iteration, from the points its propagation listed.
+  const std::vector<float> cloud =
+      pcl_ufm::test::sampleCoordinates(pcl_ufm::samples::Shape::bumpy_sphere, 20000, 0.4, 6);
+  const std::vector<double> xyz(cloud.begin(), cloud.end());
+  pcl_ufm::DelaunayFaces faces;
+  std::string error;
+  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
+  pcl_ufm::TriangleTable table;
+  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  for (const auto schedule : {pcl_ufm::Schedule::coloured, pcl_ufm::Schedule::jacobi})
+    for (const int iterations : {1, 2, 3, 100}) {
+      std::vector<std::uint8_t> umbrellas[2];
+      for (const unsigned int threads : {1u, 2u}) {
+        pcl_ufm::UmbrellaMatching matching(table);
+        matching.buildInitialUmbrellas(pcl_ufm::InitialCandidates::gabriel_with_fallback,
+                                       threads);
+        matching.iterate(iterations, schedule, threads);
+        const auto& in_umbrella = matching.inUmbrella();
+        umbrellas[threads - 1].assign(in_umbrella.begin(), in_umbrella.end());
+        pcl_ufm::MatchingIndices fresh;
+        fresh.computeAll(table, in_umbrella, 1);
+        for (std::uint32_t t = 0; t < table.triangleCount(); ++t) {
+          ASSERT_EQ(matching.indices().absolute(t), fresh.absolute(t)) << "triangle " << t;
+          ASSERT_EQ(matching.indices().neighbouring(t), fresh.neighbouring(t))
+              << "triangle " << t;
+        }
+        std::size_t matched = 0, unmatched_seen = 0;
+        for (std::uint32_t v = 0; v < table.vertex_count; ++v) {
+          bool any = false, all = true;
+          for (std::uint32_t s = table.vertex_offsets[v]; s < table.vertex_offsets[v + 1];
+               ++s)
+            if (in_umbrella[s]) {
+              any = true;
+              all = all && fresh.absolute(table.vertex_triangles[s]) == 3;
+            }
+          const bool expected = any && all;
+          ASSERT_EQ(matching.matched()[v] != 0, expected)
+              << "point " << v << " after " << iterations << " iterations";
+          matched += expected ? 1 : 0;
+          unmatched_seen += expected ? 0 : 1;
+        }
+        EXPECT_EQ(matching.matchedCount(), matched);
+        EXPECT_EQ(matching.matched_per_iteration.back(), matched);
+        if (iterations == 1) {
+          EXPECT_GT(unmatched_seen, 100u); // the test sees points left to match
+        }
+      }
+      EXPECT_EQ(umbrellas[0], umbrellas[1]) << iterations << " iterations";
+    }
 }
 
 } // namespace
