@@ -195,7 +195,11 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     // Depth first, which is cheaper; an orientable component comes out the same either
     // way (consistent, up to the sign chosen below). A component reached by the hints
     // is oriented already: only its members are collected.
+    // A triangle's orientation is set when it is reached and never changes after, so
+    // the component is consistent when no triangle disagrees with a neighbour reached
+    // before it: checked as the walk goes.
     const bool oriented = placed[seed] != 0;
+    bool consistent = true;
     stack.push_back(static_cast<std::uint32_t>(seed));
     while (!stack.empty()) {
       const std::uint32_t t = stack.back();
@@ -203,8 +207,13 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       members.push_back(t);
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t u = neighbour[3 * t + k];
-        if (u == kNone || component[u] != kNone)
+        if (u == kNone)
           continue;
+        if (component[u] != kNone) {
+          if (!oriented && consistent && disagree(t, k, u))
+            consistent = false;
+          continue;
+        }
         if (!oriented)
           follow(t, k, u);
         component[u] = id;
@@ -213,13 +222,6 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     }
     if (oriented)
       continue;
-    bool consistent = true;
-    for (std::size_t i = 0; i < members.size() && consistent; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t u = neighbour[3 * members[i] + k];
-        if (u != kNone && disagree(members[i], k, u))
-          consistent = false;
-      }
     if (!consistent) {
       if (normal.empty())
         normal.resize(3 * count);
