@@ -194,10 +194,10 @@ orientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     component[seed] = id;
     // Depth first, which is cheaper; an orientable component comes out the same either
     // way (consistent, up to the sign chosen below). A component reached by the hints
-    // is oriented already: only its members are collected.
-    // A triangle's orientation is set when it is reached and never changes after, so
-    // the component is consistent when no triangle disagrees with a neighbour reached
-    // before it: checked as the walk goes.
+    // is oriented already: only its members are collected. A triangle's orientation is
+    // set when it is reached and never changes after, so the component is consistent
+    // when no triangle disagrees with a neighbour reached before it, checked as the
+    // walk goes.
     const bool oriented = placed[seed] != 0;
     bool consistent = true;
     stack.push_back(static_cast<std::uint32_t>(seed));

@@ -79,15 +79,10 @@ mortonOrder(const double* xyz, std::size_t count, unsigned int threads)
         return xyz[3 * a.point + c] < xyz[3 * b.point + c];
     return a.point < b.point;
   };
-  if (workers < 2) {
-    std::sort(keyed.begin(), keyed.end(), before);
-    for (std::size_t i = 0; i < n; ++i)
-      order[i] = keyed[i].point;
-    return order;
-  }
-  // Each half sorted on a thread of its own, then merged straight into the order.
-  const std::size_t half = n / 2;
-#pragma omp parallel for schedule(static, 1) num_threads(2)
+  // Two halves (on one thread: all and nothing), each sorted on a thread of its own,
+  // then merged straight into the order.
+  const std::size_t half = workers < 2 ? n : n / 2;
+#pragma omp parallel for schedule(static, 1) num_threads(std::min(workers, 2))
   for (int part = 0; part < 2; ++part)
     std::sort(keyed.begin() + (part == 0 ? 0 : half),
               part == 0 ? keyed.begin() + half : keyed.end(),

@@ -329,18 +329,19 @@ UmbrellaMatching::propagate(const std::vector<std::uint32_t>& changed_points,
   // their removal queue did. Their state is judged once, when the iteration ends: a
   // point's inputs change only where it is listed, so its state then is the one it had
   // when last listed.
-  const std::vector<std::uint32_t> points = joinBlocks(collectInOrderedBlocks(
-      triangles.size(), workers,
-      [this, &triangles, &input_changed](std::size_t i, std::vector<std::uint32_t>& out) {
-        if (!input_changed[i])
-          return;
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t v = table_.corners[3 * triangles[i] + k];
-          if (claimMark(point_mark_[v], 1))
-            out.push_back(v);
-        }
-      }));
-  listed.insert(listed.end(), points.begin(), points.end());
+  for (const std::vector<std::uint32_t>& part : collectInOrderedBlocks(
+           triangles.size(),
+           workers,
+           [this, &triangles, &input_changed](std::size_t i, std::vector<std::uint32_t>& out) {
+             if (!input_changed[i])
+               return;
+             for (int k = 0; k < 3; ++k) {
+               const std::uint32_t v = table_.corners[3 * triangles[i] + k];
+               if (claimMark(point_mark_[v], 1))
+                 out.push_back(v);
+             }
+           }))
+    listed.insert(listed.end(), part.begin(), part.end());
 }
 
 void

@@ -23,6 +23,17 @@ topologyOf(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh)
   return computeMeshTopology(triangles, table.vertex_count);
 }
 
+TriangleTable
+delaunayTable(const std::vector<double>& xyz)
+{
+  DelaunayFaces faces;
+  std::string error;
+  EXPECT_TRUE(computeDelaunayFaces(xyz, faces, error)) << error;
+  TriangleTable table;
+  buildTriangleTable(faces, xyz, table);
+  return table;
+}
+
 HullMesh::HullMesh(int on_sphere, const std::vector<double>& extra)
 {
   for (int i = 0; i < on_sphere; ++i) {
@@ -31,10 +42,7 @@ HullMesh::HullMesh(int on_sphere, const std::vector<double>& extra)
     xyz.insert(xyz.end(), {r * std::cos(angle), r * std::sin(angle), z});
   }
   xyz.insert(xyz.end(), extra.begin(), extra.end());
-  DelaunayFaces faces;
-  std::string error;
-  EXPECT_TRUE(computeDelaunayFaces(xyz, faces, error)) << error;
-  buildTriangleTable(faces, xyz, table);
+  table = delaunayTable(xyz);
   in_mesh.assign(table.triangleCount(), 0);
   for (std::size_t t = 0; t < table.triangleCount(); ++t)
     in_mesh[t] = table.opposite[2 * t + 1] == kNoOppositeVertex ? 1 : 0;

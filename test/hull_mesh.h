@@ -12,6 +12,10 @@
 namespace pcl_ufm {
 namespace test {
 
+/** The triangle table of the Delaunay triangulation of \a xyz (x y z per point). */
+TriangleTable
+delaunayTable(const std::vector<double>& xyz);
+
 /** The topology of the table's triangles with \a in_mesh set. */
 MeshTopology
 topologyOf(const TriangleTable& table, const std::vector<std::uint8_t>& in_mesh);

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The matching loop's umbrellas on a Delaunay table (../ALGORITHM.md sections 3 and 7).
-#include "delaunay_backend.h"
+#include "hull_mesh.h"
 #include "matching_indices.h"
 #include "surface_points.h"
+#include "test_support.h"
 #include "triangle_table.h"
 #include "umbrella_builder.h"
 #include "umbrella_matching.h"
-#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -32,11 +32,7 @@ TEST(UmbrellaMatching, APointWhoseLinkIsTooLargeToNumberStillGetsOneCycle)
   }
   xyz.insert(xyz.end(), {0.01, 0.02, 0.03});
   const std::uint32_t centre = kSpherePoints;
-  pcl_ufm::DelaunayFaces faces;
-  std::string error;
-  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
-  pcl_ufm::TriangleTable table;
-  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  const pcl_ufm::TriangleTable table = pcl_ufm::test::delaunayTable(xyz);
   std::set<std::uint32_t> centre_link;
   for (std::uint32_t s = table.vertex_offsets[centre]; s < table.vertex_offsets[centre + 1];
        ++s) {
@@ -111,11 +107,7 @@ TEST(UmbrellaMatching, MatchedStatesAndIndicesAreThoseOfTheUmbrellasAfterAnyIter
   const std::vector<float> cloud =
       pcl_ufm::test::sampleCoordinates(pcl_ufm::samples::Shape::bumpy_sphere, 20000, 0.4, 6);
   const std::vector<double> xyz(cloud.begin(), cloud.end());
-  pcl_ufm::DelaunayFaces faces;
-  std::string error;
-  ASSERT_TRUE(pcl_ufm::computeDelaunayFaces(xyz, faces, error)) << error;
-  pcl_ufm::TriangleTable table;
-  pcl_ufm::buildTriangleTable(faces, xyz, table);
+  const pcl_ufm::TriangleTable table = pcl_ufm::test::delaunayTable(xyz);
   for (const auto schedule : {pcl_ufm::Schedule::coloured, pcl_ufm::Schedule::jacobi})
     for (const int iterations : {1, 2, 3, 100}) {
       std::vector<std::uint8_t> umbrellas[2];
