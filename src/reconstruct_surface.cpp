@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <exception>
 #include <new>
 #include <thread>
@@ -25,17 +26,30 @@ namespace {
 
 class Stopwatch {
  public:
-  double
-  lap()
+  /** Sets \a stage's wall and processor seconds since the last lap. */
+  void
+  lap(ReconstructionStatistics& statistics, double StageTimes::*stage)
   {
     const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
+    const std::clock_t cpu = std::clock();
+    statistics.seconds.*stage = std::chrono::duration<double>(now - last_).count();
+    statistics.cpu_seconds.*stage = processorSeconds(last_cpu_, cpu);
     last_ = now;
-    return seconds;
+    last_cpu_ = cpu;
+  }
+
+  /** Processor seconds from \a from to \a to; 0 where the clock is not available. */
+  static double
+  processorSeconds(std::clock_t from, std::clock_t to)
+  {
+    if (from == static_cast<std::clock_t>(-1) || to == static_cast<std::clock_t>(-1))
+      return 0.0;
+    return static_cast<double>(to - from) / CLOCKS_PER_SEC;
   }
 
  private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::clock_t last_cpu_ = std::clock();
 };
 
 /** The point normals, on a thread of its own when \a concurrent (started at
@@ -153,7 +167,7 @@ runPipeline(const PointView& points,
   statistics.merged_points = usable.merged_points;
   statistics.usable_points = usable.size();
   statistics.unmatched_points = usable.size();
-  statistics.seconds.preparation = stage.lap();
+  stage.lap(statistics, &StageTimes::preparation);
   if (usable.size() < 4)
     return fail(statistics,
                 Failure::too_few_points,
@@ -188,7 +202,7 @@ runPipeline(const PointView& points,
     return fail(statistics, Failure::internal_error, error);
   if (faces.cancelled)
     return cancelled();
-  statistics.seconds.delaunay = stage.lap();
+  stage.lap(statistics, &StageTimes::delaunay);
   if (faces.dimension < 3)
     return fail(statistics,
                 Failure::degenerate_input,
@@ -204,14 +218,14 @@ runPipeline(const PointView& points,
   for (const std::uint8_t g : faces.gabriel)
     statistics.gabriel_triangles += g;
   buildTriangleTable(faces, usable.xyz, table, threads);
-  statistics.seconds.extraction = stage.lap();
+  stage.lap(statistics, &StageTimes::extraction);
 
   std::vector<std::uint8_t> geometric;
   if (parameters.geometric_index) {
     if (!progress.report(Stage::geometric_index, 0.0))
       return cancelled();
     geometric = computeGeometricIndex(table, usable.xyz, normals.get(), threads);
-    statistics.seconds.geometric_index = stage.lap();
+    stage.lap(statistics, &StageTimes::geometric_index);
   }
 
   if (!progress.report(Stage::initial_umbrellas, 0.0))
@@ -220,7 +234,7 @@ runPipeline(const PointView& points,
   if (parameters.geometric_index)
     matching.setGeometricIndex(&geometric);
   matching.buildInitialUmbrellas(parameters.initial_candidates, threads);
-  statistics.seconds.initial_umbrellas = stage.lap();
+  stage.lap(statistics, &StageTimes::initial_umbrellas);
   matching.setYieldOwnPicks(parameters.yield_to_neighbours);
   if (!progress.report(Stage::iterations, 0.0))
     return cancelled();
@@ -230,7 +244,7 @@ runPipeline(const PointView& points,
                    progress.stage(Stage::iterations));
   if (progress.cancelled())
     return cancelled();
-  statistics.seconds.iterations = stage.lap();
+  stage.lap(statistics, &StageTimes::iterations);
 
   statistics.iterations = matching.iterations;
   statistics.stop_reason = matching.stop_reason;
@@ -291,7 +305,7 @@ runPipeline(const PointView& points,
     statistics.closing_removed_triangles = report.removedTriangles();
     statistics.closed_points = closing.closed_points + report.handles.points;
   }
-  statistics.seconds.closing = stage.lap();
+  stage.lap(statistics, &StageTimes::closing);
 
   if (!progress.report(Stage::output, 0.0))
     return cancelled();
@@ -333,7 +347,7 @@ runPipeline(const PointView& points,
   statistics.triangles = triangles.size();
   statistics.connected_components = orientation.components;
   statistics.orientation_conflicts = orientation.conflicts;
-  statistics.seconds.output = stage.lap();
+  stage.lap(statistics, &StageTimes::output);
   progress.report(Stage::output, 1.0); // the work is done: nothing left to cancel
 }
 
@@ -348,6 +362,7 @@ reconstructSurface(const PointView& points,
                    const ProgressCallback& progress)
 {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t start_cpu = std::clock();
   statistics = ReconstructionStatistics();
   triangles.clear();
   Stopwatch stage;
@@ -366,6 +381,7 @@ reconstructSurface(const PointView& points,
   }
   statistics.seconds.total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  statistics.cpu_seconds.total = Stopwatch::processorSeconds(start_cpu, std::clock());
 }
 
 const char*

@@ -209,12 +209,40 @@ TEST(MemoryGuard, CloudOverTheLimitFailsBeforeTheDelaunayStep)
       << statistics.failure_message;
   EXPECT_TRUE(triangles.empty());
   EXPECT_EQ(statistics.seconds.delaunay, 0.0);
+  EXPECT_EQ(statistics.cpu_seconds.delaunay, 0.0);
   EXPECT_EQ(statistics.usable_points, 20000u);
 
   parameters.memory_limit_bytes = std::size_t(1) << 30;
   const auto meshed = t::reconstruct(xyz, parameters, statistics);
   EXPECT_FALSE(statistics.failed()) << statistics.failure_message;
   EXPECT_FALSE(meshed.empty());
+}
+
+TEST(StageTimes, ProcessorSecondsAreCountedPerStage)
+{
+  const std::vector<float> xyz = t::sampleCoordinates(Shape::sphere, 20000, 0.0, 7);
+  pcl_ufm::Parameters parameters;
+  parameters.number_of_threads = 2;
+  pcl_ufm::ReconstructionStatistics statistics;
+  const auto triangles = t::reconstruct(xyz, parameters, statistics);
+  ASSERT_FALSE(statistics.failed()) << statistics.failure_message;
+  ASSERT_FALSE(triangles.empty());
+  const pcl_ufm::StageTimes& cpu = statistics.cpu_seconds;
+  // The stages that work on every point take processor time of their own.
+  EXPECT_GT(cpu.delaunay, 0.0);
+  EXPECT_GT(cpu.extraction, 0.0);
+  EXPECT_GT(cpu.geometric_index, 0.0);
+  EXPECT_GT(cpu.initial_umbrellas, 0.0);
+  EXPECT_GT(cpu.output, 0.0);
+  const double stages = cpu.preparation + cpu.delaunay + cpu.extraction +
+                        cpu.geometric_index + cpu.initial_umbrellas + cpu.iterations +
+                        cpu.closing + cpu.output;
+  for (const double seconds : {cpu.preparation, cpu.iterations, cpu.closing})
+    EXPECT_GE(seconds, 0.0);
+  // The stages follow one another: together they are the whole, less what comes before
+  // the first and after the last.
+  EXPECT_LE(stages, cpu.total + 1e-6);
+  EXPECT_GE(stages, 0.9 * cpu.total);
 }
 
 } // namespace

@@ -41,7 +41,8 @@ enum class PointStatus : std::uint8_t {
   open      ///< its triangles are not one closed fan (a hole's rim, a pinch, or none)
 };
 
-/** Wall-clock seconds spent in each stage of one reconstruction. */
+/** Seconds spent in each stage of one reconstruction: wall-clock time (seconds), or the
+ * processor time of the whole process, all its threads (cpu_seconds). */
 struct StageTimes {
   double preparation = 0.0;       ///< finite check, duplicate merging, coordinate copy
   double delaunay = 0.0;          ///< CGAL 3D Delaunay construction
@@ -170,6 +171,9 @@ struct ReconstructionStatistics {
   std::vector<PointStatus> point_status;
 
   StageTimes seconds;
+  /// Processor seconds of the whole process (every thread, the caller's others too)
+  /// over each stage: divided by the stage's wall seconds, the cores it kept busy.
+  StageTimes cpu_seconds;
 
   bool
   failed() const

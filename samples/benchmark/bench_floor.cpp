@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -40,7 +41,8 @@ printHelp(const char* program)
       "thread: the floor) and pcl::UmbrellaFacetMatching with default settings on N\n"
       "threads (default 2), each in a child process, the fastest of R runs (default\n"
       "3). Prints 'key: value' lines per cloud, then a Markdown table: both times,\n"
-      "their ratio, the reconstruction's stages, CPU time and peak memory.\n",
+      "their ratio, the reconstruction's stages, CPU time and peak memory; and a\n"
+      "second: each stage's processor seconds (all threads) and the cores it kept busy.\n",
       program);
 }
 
@@ -116,6 +118,13 @@ measureReconstruction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
   figures["stage closing"] = s.seconds.closing;
   figures["stage output"] = s.seconds.output;
   figures["stage total"] = s.seconds.total;
+  figures["cpu stage delaunay"] = s.cpu_seconds.delaunay;
+  figures["cpu stage extraction"] = s.cpu_seconds.extraction;
+  figures["cpu stage geometric index"] = s.cpu_seconds.geometric_index;
+  figures["cpu stage initial umbrellas"] = s.cpu_seconds.initial_umbrellas;
+  figures["cpu stage iterations"] = s.cpu_seconds.iterations;
+  figures["cpu stage closing"] = s.cpu_seconds.closing;
+  figures["cpu stage output"] = s.cpu_seconds.output;
   return figures;
 }
 
@@ -285,6 +294,31 @@ main(int argc, char** argv)
                 u["peak mb"],
                 (u["peak mb"] - row.baseline_mb) * 1048576.0 /
                     static_cast<double>(row.points));
+  }
+  // Where the threads idle: each stage's processor seconds (all threads) and, in
+  // brackets, the cores it kept busy (processor over wall seconds).
+  static const char* const kStages[] = {"delaunay",          "extraction", "geometric index",
+                                        "initial umbrellas", "iterations", "closing",
+                                        "output"};
+  std::printf("\n| cloud | UFM cpu s (cores) |");
+  for (const char* stage : kStages)
+    std::printf(" %s cpu s (cores) |", stage);
+  std::printf("\n|---|---:|");
+  for (std::size_t i = 0; i < std::size(kStages); ++i)
+    std::printf("---:|");
+  std::printf("\n");
+  const auto cores = [](double cpu, double wall) { return wall > 0.0 ? cpu / wall : 0.0; };
+  for (Row& row : rows) {
+    Figures& u = row.ufm;
+    std::printf("| %s | %.3f (%.2f) |",
+                row.cloud.c_str(),
+                u["cpu seconds"],
+                cores(u["cpu seconds"], u["seconds"]));
+    for (const char* stage : kStages) {
+      const double cpu = u[std::string("cpu stage ") + stage];
+      std::printf(" %.3f (%.2f) |", cpu, cores(cpu, u[std::string("stage ") + stage]));
+    }
+    std::printf("\n");
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 #include "support/reconstruction_report.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace pcl_ufm {
 namespace samples {
@@ -102,15 +103,20 @@ printReconstructionReport(const ReconstructionStatistics& s,
   else
     std::printf("genus: undefined (not closed)\n");
   std::printf("watertight: %s\n", topology.watertight ? "yes" : "no");
-  std::printf("time preparation s: %.4f\n", s.seconds.preparation);
-  std::printf("time delaunay s: %.4f\n", s.seconds.delaunay);
-  std::printf("time extraction s: %.4f\n", s.seconds.extraction);
-  std::printf("time geometric index s: %.4f\n", s.seconds.geometric_index);
-  std::printf("time initial umbrellas s: %.4f\n", s.seconds.initial_umbrellas);
-  std::printf("time iterations s: %.4f\n", s.seconds.iterations);
-  std::printf("time closing s: %.4f\n", s.seconds.closing);
-  std::printf("time output s: %.4f\n", s.seconds.output);
-  std::printf("time total s: %.4f\n", s.seconds.total);
+  // Wall seconds, then the process's processor seconds (all threads), per stage.
+  for (const auto& [kind, times] :
+       {std::pair<const char*, const StageTimes*>{"time", &s.seconds},
+        std::pair<const char*, const StageTimes*>{"cpu", &s.cpu_seconds}}) {
+    std::printf("%s preparation s: %.4f\n", kind, times->preparation);
+    std::printf("%s delaunay s: %.4f\n", kind, times->delaunay);
+    std::printf("%s extraction s: %.4f\n", kind, times->extraction);
+    std::printf("%s geometric index s: %.4f\n", kind, times->geometric_index);
+    std::printf("%s initial umbrellas s: %.4f\n", kind, times->initial_umbrellas);
+    std::printf("%s iterations s: %.4f\n", kind, times->iterations);
+    std::printf("%s closing s: %.4f\n", kind, times->closing);
+    std::printf("%s output s: %.4f\n", kind, times->output);
+    std::printf("%s total s: %.4f\n", kind, times->total);
+  }
   std::printf("time read s: %.4f\n", seconds_read);
   std::printf("time write s: %.4f\n", seconds_write);
 }
