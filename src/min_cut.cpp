@@ -26,30 +26,76 @@ MinCut::build()
   stamp_.assign(nodes_, 0);
   distance_.assign(nodes_, 0);
   queued_.assign(nodes_, 0);
-  for (std::uint32_t i = 0; i < nodes_; ++i)
-    if (terminal_[i] != 0.0) {
-      in_sink_tree_[i] = terminal_[i] < 0.0 ? 1 : 0;
-      parent_[i] = kTerminal;
-      distance_[i] = 1;
-      activate(i);
-    }
 }
 
 void
-MinCut::activate(std::uint32_t node)
+MinCut::activate(Search& search, std::uint32_t node)
 {
   if (!queued_[node]) {
     queued_[node] = 1;
-    active_.push_back(node);
+    search.active.push_back(node);
   }
 }
 
 double
-MinCut::solve()
+MinCut::solve(unsigned int threads)
 {
   build();
-  while (active_head_ < active_.size()) {
-    const std::uint32_t i = active_[active_head_++];
+  const auto n = static_cast<std::uint32_t>(nodes_);
+  // The terminals' trees start at the nodes with a terminal capacity left, ascending.
+  const auto start = [this](Search& search) {
+    for (std::uint32_t i = search.begin; i < search.end; ++i)
+      if (terminal_[i] != 0.0) {
+        in_sink_tree_[i] = terminal_[i] < 0.0 ? 1 : 0;
+        parent_[i] = kTerminal;
+        distance_[i] = 1;
+        activate(search, i);
+      }
+  };
+  Search whole;
+  whole.end = n;
+  if (nodes_ < kSplitNodes) {
+    start(whole);
+    run(whole);
+    flow_ += whole.flow;
+    return flow_;
+  }
+  // Two halves that share no node and no arc: each search touches only its own
+  // nodes' entries and its own arcs (both directions of an arc lie within it).
+  Search halves[2];
+  halves[0].end = halves[1].begin = n / 2;
+  halves[1].end = n;
+  for (Search& half : halves) {
+    half.restricted = true;
+    start(half);
+  }
+#pragma omp parallel for schedule(static, 1) num_threads(threads >= 2 ? 2 : 1)
+  for (int h = 0; h < 2; ++h)
+    run(halves[h]);
+  // Then the whole: the halves' trees are search trees of the whole graph too, and
+  // every node in them saw all its arcs but those between the halves. Those nodes
+  // grow again, ascending.
+  whole.time = std::max(halves[0].time, halves[1].time) + 1;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (parent_[i] == kFree)
+      continue;
+    const bool lower = i < halves[0].end;
+    for (std::uint32_t a = first_[i]; a < first_[i + 1]; ++a)
+      if ((head_[a] < halves[0].end) != lower) {
+        activate(whole, i);
+        break;
+      }
+  }
+  run(whole);
+  flow_ += halves[0].flow + halves[1].flow + whole.flow;
+  return flow_;
+}
+
+void
+MinCut::run(Search& search)
+{
+  while (search.head < search.active.size()) {
+    const std::uint32_t i = search.active[search.head++];
     queued_[i] = 0;
     // Grow the tree of i until it meets the other tree; after an augmentation i may
     // still grow, so it is scanned again.
@@ -62,12 +108,14 @@ MinCut::solve()
         if ((sink ? residual_[sister_[a]] : residual_[a]) <= 0.0)
           continue;
         const std::uint32_t j = head_[a];
+        if (!search.reaches(j))
+          continue;
         if (parent_[j] == kFree) {
           in_sink_tree_[j] = sink ? 1 : 0;
           parent_[j] = static_cast<std::int32_t>(sister_[a]);
           stamp_[j] = stamp_[i];
           distance_[j] = distance_[i] + 1;
-          activate(j);
+          activate(search, j);
         }
         else if ((in_sink_tree_[j] != 0) != sink) {
           middle = sink ? sister_[a] : a;
@@ -81,18 +129,17 @@ MinCut::solve()
           distance_[j] = distance_[i] + 1;
         }
       }
-      ++time_;
+      ++search.time;
       if (met) {
-        augment(middle);
-        adoptOrphans();
+        augment(search, middle);
+        adoptOrphans(search);
       }
     }
   }
-  return flow_;
 }
 
 void
-MinCut::augment(std::uint32_t middle)
+MinCut::augment(Search& search, std::uint32_t middle)
 {
   // The bottleneck over source root -> tail -> head -> sink root.
   double bottleneck = residual_[middle];
@@ -118,14 +165,14 @@ MinCut::augment(std::uint32_t middle)
     const std::uint32_t up = head_[a];
     if (residual_[sister_[a]] <= 0.0) {
       parent_[x] = kOrphan;
-      orphans_.push_back(x);
+      search.orphans.push_back(x);
     }
     x = up;
   }
   terminal_[x] -= bottleneck;
   if (terminal_[x] <= 0.0) {
     parent_[x] = kOrphan;
-    orphans_.push_back(x);
+    search.orphans.push_back(x);
   }
   x = head_[middle];
   for (std::int32_t a = parent_[x]; a != kTerminal; a = parent_[x]) {
@@ -134,25 +181,25 @@ MinCut::augment(std::uint32_t middle)
     const std::uint32_t up = head_[a];
     if (residual_[a] <= 0.0) {
       parent_[x] = kOrphan;
-      orphans_.push_back(x);
+      search.orphans.push_back(x);
     }
     x = up;
   }
   terminal_[x] += bottleneck;
   if (terminal_[x] >= 0.0) {
     parent_[x] = kOrphan;
-    orphans_.push_back(x);
+    search.orphans.push_back(x);
   }
-  flow_ += bottleneck;
+  search.flow += bottleneck;
 }
 
 void
-MinCut::adoptOrphans()
+MinCut::adoptOrphans(Search& search)
 {
   constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
-  while (!orphans_.empty()) {
-    const std::uint32_t x = orphans_.back();
-    orphans_.pop_back();
+  while (!search.orphans.empty()) {
+    const std::uint32_t x = search.orphans.back();
+    search.orphans.pop_back();
     const bool sink = in_sink_tree_[x] != 0;
     // A new parent: a node of the same tree with residual toward x (away from the
     // source, toward the sink) whose path to its terminal has no orphan; nearest first.
@@ -162,13 +209,13 @@ MinCut::adoptOrphans()
       if ((sink ? residual_[a] : residual_[sister_[a]]) <= 0.0)
         continue;
       const std::uint32_t j = head_[a];
-      if ((in_sink_tree_[j] != 0) != sink || parent_[j] == kFree)
+      if (!search.reaches(j) || (in_sink_tree_[j] != 0) != sink || parent_[j] == kFree)
         continue;
       std::uint32_t d = 0;
       std::uint32_t y = j;
       bool rooted = false;
       while (true) {
-        if (stamp_[y] == time_) {
+        if (stamp_[y] == search.time) {
           d += distance_[y];
           rooted = true;
           break;
@@ -176,7 +223,7 @@ MinCut::adoptOrphans()
         const std::int32_t up = parent_[y];
         ++d;
         if (up == kTerminal) {
-          stamp_[y] = time_;
+          stamp_[y] = search.time;
           distance_[y] = 1;
           rooted = true;
           break;
@@ -192,14 +239,14 @@ MinCut::adoptOrphans()
         best_distance = d;
       }
       // Mark the path, so that later searches stop on it.
-      for (y = j; stamp_[y] != time_; y = head_[parent_[y]]) {
-        stamp_[y] = time_;
+      for (y = j; stamp_[y] != search.time; y = head_[parent_[y]]) {
+        stamp_[y] = search.time;
         distance_[y] = d--;
       }
     }
     if (best != kFree) {
       parent_[x] = best;
-      stamp_[x] = time_;
+      stamp_[x] = search.time;
       distance_[x] = best_distance + 1;
       continue;
     }
@@ -208,14 +255,14 @@ MinCut::adoptOrphans()
     parent_[x] = kFree;
     for (std::uint32_t a = first_[x]; a < first_[x + 1]; ++a) {
       const std::uint32_t j = head_[a];
-      if ((in_sink_tree_[j] != 0) != sink || parent_[j] == kFree)
+      if (!search.reaches(j) || (in_sink_tree_[j] != 0) != sink || parent_[j] == kFree)
         continue;
       if ((sink ? residual_[a] : residual_[sister_[a]]) > 0.0)
-        activate(j);
+        activate(search, j);
       const std::int32_t up = parent_[j];
       if (up != kTerminal && up != kOrphan && head_[up] == x) {
         parent_[j] = kOrphan;
-        orphans_.push_back(j);
+        search.orphans.push_back(j);
       }
     }
   }

@@ -55,9 +55,16 @@ class MinCut {
     });
   }
 
-  /** Computes a maximum flow; returns its value. Call once, after every edge. */
+  /** Computes a maximum flow; returns its value. Call once, after every edge. A graph
+   * of at least kSplitNodes nodes is first solved as two halves (the nodes below and
+   * from nodes / 2, without the arcs between them), on two threads where \a threads
+   * allows, and then as a whole from the flow and the search trees the halves left:
+   * the same steps on any number of threads. */
   double
-  solve();
+  solve(unsigned int threads = 1);
+
+  /** Graphs from this many nodes are solved in two halves first (see solve). */
+  static constexpr std::size_t kSplitNodes = 65536;
   /** After solve(): whether \a node is on the source side of a minimum cut (reached from
    * the source in the residual graph). */
   bool
@@ -71,14 +78,34 @@ class MinCut {
   static constexpr std::int32_t kTerminal = -2;
   static constexpr std::int32_t kOrphan = -3;
 
+  /** One search: the nodes it may reach ([begin, end), or all) and its own queue of
+   * active nodes, orphans, clock and flow, so that two run at once on disjoint halves. */
+  struct Search {
+    std::uint32_t begin = 0, end = 0;
+    bool restricted = false; ///< arcs leaving [begin, end) are not there
+    LargeArray<std::uint32_t> active; ///< FIFO, read from head
+    std::size_t head = 0;
+    LargeArray<std::uint32_t> orphans;
+    std::uint32_t time = 0;
+    double flow = 0.0;
+
+    bool
+    reaches(std::uint32_t node) const
+    {
+      return !restricted || (node >= begin && node < end);
+    }
+  };
+
   void
   build();
   void
-  augment(std::uint32_t middle);
+  run(Search& search);
   void
-  adoptOrphans();
+  augment(Search& search, std::uint32_t middle);
   void
-  activate(std::uint32_t node);
+  adoptOrphans(Search& search);
+  void
+  activate(Search& search, std::uint32_t node);
 
   // Huge-page arrays: a batch of the volume's closing has millions of arcs, and its
   // graph's memory is fresh each time.
@@ -95,10 +122,6 @@ class MinCut {
   LargeArray<std::uint8_t> in_sink_tree_;
   LargeArray<std::uint32_t> stamp_, distance_;
   LargeArray<std::uint8_t> queued_;
-  LargeArray<std::uint32_t> active_; ///< FIFO, read from active_head_
-  std::size_t active_head_ = 0;
-  LargeArray<std::uint32_t> orphans_;
-  std::uint32_t time_ = 0;
 };
 
 } // namespace pcl_ufm

@@ -406,7 +406,7 @@ VolumeLabeller::buildAndSolve(VolumetricReport& report)
       graph.addTerminal(inner, 0.0, kMatchedSideWeight);
   }
   std::vector<std::int8_t>().swap(fronts);
-  graph.solve();
+  graph.solve(threads_);
   outside_.resize(nodes);
   for (std::uint32_t i = 0; i < nodes; ++i)
     outside_[i] = graph.onSourceSide(i) ? 1 : 0;

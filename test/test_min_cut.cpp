@@ -99,6 +99,23 @@ setEdges(pcl_ufm::MinCut& cut, const RandomGraph& g, unsigned int threads = 1)
       });
 }
 
+/** The capacity of the cut \a cut's labels make on \a g: source links into the sink
+ * side, sink links out of the source side, edges from the source side to the sink side. */
+double
+cutCapacity(const pcl_ufm::MinCut& cut, const RandomGraph& g)
+{
+  double capacity = 0.0;
+  for (std::uint32_t i = 0; i < g.nodes; ++i)
+    capacity += cut.onSourceSide(i) ? g.terminal[i][1] : g.terminal[i][0];
+  for (const auto& e : g.edges) {
+    if (cut.onSourceSide(e.a) && !cut.onSourceSide(e.b))
+      capacity += e.forward;
+    if (cut.onSourceSide(e.b) && !cut.onSourceSide(e.a))
+      capacity += e.backward;
+  }
+  return capacity;
+}
+
 TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
 {
   for (std::uint32_t seed = 1; seed <= 60; ++seed) {
@@ -109,19 +126,29 @@ TEST(MinCut, RandomGraphsGiveACertifiedMinimumCut)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
     setEdges(cut, g);
     const double flow = cut.solve();
-    // The capacity of the cut the labels make: source links into the sink side, sink
-    // links out of the source side, edges from the source side to the sink side.
-    double capacity = 0.0;
-    for (std::uint32_t i = 0; i < g.nodes; ++i)
-      capacity += cut.onSourceSide(i) ? g.terminal[i][1] : g.terminal[i][0];
-    for (const auto& e : g.edges) {
-      if (cut.onSourceSide(e.a) && !cut.onSourceSide(e.b))
-        capacity += e.forward;
-      if (cut.onSourceSide(e.b) && !cut.onSourceSide(e.a))
-        capacity += e.backward;
-    }
-    EXPECT_NEAR(capacity, flow, 1e-9 * (1.0 + flow)) << "seed " << seed;
+    EXPECT_NEAR(cutCapacity(cut, g), flow, 1e-9 * (1.0 + flow)) << "seed " << seed;
     EXPECT_NEAR(flow, boostFlow(g), 1e-9 * (1.0 + flow)) << "seed " << seed;
+  }
+}
+
+TEST(MinCut, GraphsSolvedInHalvesFirstGiveACertifiedMinimumCut)
+{
+  // From kSplitNodes nodes the halves are solved apart first (on two threads, or one
+  // after the other), then the whole: random edges cross between the halves
+  // everywhere, so the last search has most of the flow still to find.
+  for (std::uint32_t seed = 1; seed <= 2; ++seed) {
+    const std::size_t nodes = pcl_ufm::MinCut::kSplitNodes + 1000 * seed;
+    const RandomGraph g = randomGraph(nodes, 3 * nodes, seed);
+    const double expected = boostFlow(g);
+    for (unsigned int threads = 1; threads <= 2; ++threads) {
+      pcl_ufm::MinCut cut(g.nodes);
+      for (std::uint32_t i = 0; i < g.nodes; ++i)
+        cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
+      setEdges(cut, g);
+      const double flow = cut.solve(threads);
+      EXPECT_NEAR(cutCapacity(cut, g), flow, 1e-9 * (1.0 + flow)) << "seed " << seed;
+      EXPECT_NEAR(flow, expected, 1e-9 * (1.0 + flow)) << "seed " << seed;
+    }
   }
 }
 
@@ -168,8 +195,9 @@ namespace {
 TEST(MinCut, SameGraphSameCutOnAnyNumberOfThreads)
 {
   // Edges enough for the arcs to be placed in several chunks (one per thread, from
-  // 65,536 items): the same flow to the last bit, and the same sides.
-  const RandomGraph g = randomGraph(60000, 200000, 7);
+  // 65,536 items), and nodes enough for the halves to be solved first (on two threads
+  // from 2): the same flow to the last bit, and the same sides.
+  const RandomGraph g = randomGraph(pcl_ufm::MinCut::kSplitNodes + 4000, 200000, 7);
   std::vector<std::vector<bool>> sides;
   std::vector<double> flows;
   for (unsigned int threads = 1; threads <= 4; ++threads) {
@@ -180,7 +208,7 @@ TEST(MinCut, SameGraphSameCutOnAnyNumberOfThreads)
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       cut.addTerminal(i, g.terminal[i][0], g.terminal[i][1]);
     setEdges(cut, g, threads);
-    flows.push_back(cut.solve());
+    flows.push_back(cut.solve(threads));
     sides.emplace_back();
     for (std::uint32_t i = 0; i < g.nodes; ++i)
       sides.back().push_back(cut.onSourceSide(i));
