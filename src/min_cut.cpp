@@ -56,38 +56,38 @@ MinCut::solve(unsigned int threads)
   whole.end = n;
   if (nodes_ < kSplitNodes) {
     start(whole);
-    run(whole);
-    flow_ += whole.flow;
-    return flow_;
   }
-  // Two halves that share no node and no arc: each search touches only its own
-  // nodes' entries and its own arcs (both directions of an arc lie within it).
-  Search halves[2];
-  halves[0].end = halves[1].begin = n / 2;
-  halves[1].end = n;
-  for (Search& half : halves) {
-    half.restricted = true;
-    start(half);
-  }
+  else {
+    // Two halves that share no node and no arc: each search touches only its own
+    // nodes' entries and its own arcs (both directions of an arc lie within it).
+    Search halves[2];
+    halves[0].end = halves[1].begin = n / 2;
+    halves[1].end = n;
+    for (Search& half : halves) {
+      half.restricted = true;
+      start(half);
+    }
 #pragma omp parallel for schedule(static, 1) num_threads(threads >= 2 ? 2 : 1)
-  for (int h = 0; h < 2; ++h)
-    run(halves[h]);
-  // Then the whole: the halves' trees are search trees of the whole graph too, and
-  // every node in them saw all its arcs but those between the halves. Those nodes
-  // grow again, ascending.
-  whole.time = std::max(halves[0].time, halves[1].time) + 1;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (parent_[i] == kFree)
-      continue;
-    const bool lower = i < halves[0].end;
-    for (std::uint32_t a = first_[i]; a < first_[i + 1]; ++a)
-      if ((head_[a] < halves[0].end) != lower) {
-        activate(whole, i);
-        break;
-      }
+    for (int h = 0; h < 2; ++h)
+      run(halves[h]);
+    flow_ += halves[0].flow + halves[1].flow;
+    // Then the whole: the halves' trees are search trees of the whole graph too, and
+    // every node in them saw all its arcs but those between the halves. Those nodes
+    // grow again, ascending.
+    whole.time = std::max(halves[0].time, halves[1].time) + 1;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (parent_[i] == kFree)
+        continue;
+      const bool lower = i < halves[0].end;
+      for (std::uint32_t a = first_[i]; a < first_[i + 1]; ++a)
+        if ((head_[a] < halves[0].end) != lower) {
+          activate(whole, i);
+          break;
+        }
+    }
   }
   run(whole);
-  flow_ += halves[0].flow + halves[1].flow + whole.flow;
+  flow_ += whole.flow;
   return flow_;
 }
 

@@ -38,6 +38,7 @@ class Stopwatch {
     last_cpu_ = cpu;
   }
 
+ private:
   /** Processor seconds from \a from to \a to; 0 where the clock is not available. */
   static double
   processorSeconds(std::clock_t from, std::clock_t to)
@@ -47,7 +48,6 @@ class Stopwatch {
     return static_cast<double>(to - from) / CLOCKS_PER_SEC;
   }
 
- private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
   std::clock_t last_cpu_ = std::clock();
 };
@@ -361,8 +361,7 @@ reconstructSurface(const PointView& points,
                    ReconstructionStatistics& statistics,
                    const ProgressCallback& progress)
 {
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t start_cpu = std::clock();
+  Stopwatch whole; // for the total
   statistics = ReconstructionStatistics();
   triangles.clear();
   Stopwatch stage;
@@ -379,9 +378,7 @@ reconstructSurface(const PointView& points,
     statistics.triangles = 0;
     statistics.point_status.clear();
   }
-  statistics.seconds.total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  statistics.cpu_seconds.total = Stopwatch::processorSeconds(start_cpu, std::clock());
+  whole.lap(statistics, &StageTimes::total);
 }
 
 const char*

@@ -32,6 +32,23 @@ namespace {
 using Figures = std::map<std::string, double>;
 using Clock = std::chrono::steady_clock;
 
+/** A stage of the tables and its member of pcl_ufm::StageTimes. */
+struct StageField {
+  const char* name;
+  double pcl_ufm::StageTimes::*member;
+};
+
+/** The stages between the preparation and the total, in order. */
+const StageField kStages[] = {
+    {"delaunay", &pcl_ufm::StageTimes::delaunay},
+    {"extraction", &pcl_ufm::StageTimes::extraction},
+    {"geometric index", &pcl_ufm::StageTimes::geometric_index},
+    {"initial umbrellas", &pcl_ufm::StageTimes::initial_umbrellas},
+    {"iterations", &pcl_ufm::StageTimes::iterations},
+    {"closing", &pcl_ufm::StageTimes::closing},
+    {"output", &pcl_ufm::StageTimes::output},
+};
+
 void
 printHelp(const char* program)
 {
@@ -110,21 +127,11 @@ measureReconstruction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
   figures["matching percentage"] = s.matching_percentage;
   figures["unclosed points"] = static_cast<double>(s.unclosed_points);
   figures["stage preparation"] = s.seconds.preparation;
-  figures["stage delaunay"] = s.seconds.delaunay;
-  figures["stage extraction"] = s.seconds.extraction;
-  figures["stage geometric index"] = s.seconds.geometric_index;
-  figures["stage initial umbrellas"] = s.seconds.initial_umbrellas;
-  figures["stage iterations"] = s.seconds.iterations;
-  figures["stage closing"] = s.seconds.closing;
-  figures["stage output"] = s.seconds.output;
+  for (const StageField& stage : kStages) {
+    figures[std::string("stage ") + stage.name] = s.seconds.*stage.member;
+    figures[std::string("cpu stage ") + stage.name] = s.cpu_seconds.*stage.member;
+  }
   figures["stage total"] = s.seconds.total;
-  figures["cpu stage delaunay"] = s.cpu_seconds.delaunay;
-  figures["cpu stage extraction"] = s.cpu_seconds.extraction;
-  figures["cpu stage geometric index"] = s.cpu_seconds.geometric_index;
-  figures["cpu stage initial umbrellas"] = s.cpu_seconds.initial_umbrellas;
-  figures["cpu stage iterations"] = s.cpu_seconds.iterations;
-  figures["cpu stage closing"] = s.cpu_seconds.closing;
-  figures["cpu stage output"] = s.cpu_seconds.output;
   return figures;
 }
 
@@ -297,12 +304,9 @@ main(int argc, char** argv)
   }
   // Where the threads idle: each stage's processor seconds (all threads) and, in
   // brackets, the cores it kept busy (processor over wall seconds).
-  static const char* const kStages[] = {"delaunay",          "extraction", "geometric index",
-                                        "initial umbrellas", "iterations", "closing",
-                                        "output"};
   std::printf("\n| cloud | UFM cpu s (cores) |");
-  for (const char* stage : kStages)
-    std::printf(" %s cpu s (cores) |", stage);
+  for (const StageField& stage : kStages)
+    std::printf(" %s cpu s (cores) |", stage.name);
   std::printf("\n|---|---:|");
   for (std::size_t i = 0; i < std::size(kStages); ++i)
     std::printf("---:|");
@@ -314,9 +318,9 @@ main(int argc, char** argv)
                 row.cloud.c_str(),
                 u["cpu seconds"],
                 cores(u["cpu seconds"], u["seconds"]));
-    for (const char* stage : kStages) {
-      const double cpu = u[std::string("cpu stage ") + stage];
-      std::printf(" %.3f (%.2f) |", cpu, cores(cpu, u[std::string("stage ") + stage]));
+    for (const StageField& stage : kStages) {
+      const double cpu = u[std::string("cpu stage ") + stage.name];
+      std::printf(" %.3f (%.2f) |", cpu, cores(cpu, u[std::string("stage ") + stage.name]));
     }
     std::printf("\n");
   }
