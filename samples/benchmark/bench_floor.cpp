@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// ufm_bench_floor [-threads N] [-repeat R] CLOUD...: the cost of the whole
+// ufm_bench_floor [-threads N] [-repeat R] [-close 0|1] CLOUD...: the cost of the whole
 // reconstruction against its floor, CGAL's single-threaded 3D Delaunay construction of
 // the same points, measured side by side in one run (issue 5). Each measurement runs in
 // a child process of its own (a process's peak memory never goes down); the fastest of
-// R runs counts, since other work on the machine only ever slows a run down.
+// R runs counts, since other work on the machine only ever slows a run down. -close 0
+// measures the matching without the closing, the part of the method the paper has.
 #include "support/point_cloud_io.h"
 
 #include <pcl_ufm/umbrella_facet_matching.h>
@@ -53,13 +54,15 @@ void
 printHelp(const char* program)
 {
   std::printf(
-      "Usage: %s [-threads N] [-repeat R] CLOUD...\n"
+      "Usage: %s [-threads N] [-repeat R] [-close 0|1] CLOUD...\n"
       "Per cloud (.xyz, .ply, .pcd): CGAL's 3D Delaunay construction alone (one\n"
       "thread: the floor) and pcl::UmbrellaFacetMatching with default settings on N\n"
       "threads (default 2), each in a child process, the fastest of R runs (default\n"
       "3). Prints 'key: value' lines per cloud, then a Markdown table: both times,\n"
       "their ratio, the reconstruction's stages, CPU time and peak memory; and a\n"
-      "second: each stage's processor seconds (all threads) and the cores it kept busy.\n",
+      "second: each stage's processor seconds (all threads) and the cores it kept busy.\n"
+      "-close 0: the reconstruction without its closing (the matching alone; the mesh\n"
+      "is then not watertight), to see what the closing costs (default 1).\n",
       program);
 }
 
@@ -108,10 +111,14 @@ measureDelaunay(const pcl::PointCloud<pcl::PointXYZ>& cloud)
 
 Figures
 measureReconstruction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-                      unsigned int threads)
+                      unsigned int threads,
+                      bool close)
 {
   pcl::UmbrellaFacetMatching<pcl::PointXYZ> ufm;
   ufm.setInputCloud(cloud);
+  pcl_ufm::Parameters parameters;
+  parameters.close_holes = close;
+  ufm.setParameters(parameters);
   ufm.setNumberOfThreads(threads);
   pcl::PolygonMesh mesh;
   const double cpu_before = cpuSeconds();
@@ -212,12 +219,22 @@ main(int argc, char** argv)
 {
   unsigned int threads = 2;
   int repeat = 3;
+  bool close = true;
   std::vector<std::string> clouds;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     if (argument == "-h" || argument == "--help") {
       printHelp(argv[0]);
       return 0;
+    }
+    if (argument == "-close" && i + 1 < argc) {
+      const std::string value = argv[++i];
+      if (value != "0" && value != "1") {
+        std::fprintf(stderr, "error: bad value '%s' of -close (0 or 1)\n", value.c_str());
+        return 1;
+      }
+      close = value == "1";
+      continue;
     }
     if ((argument == "-threads" || argument == "-repeat") && i + 1 < argc) {
       char* end = nullptr;
@@ -260,11 +277,15 @@ main(int argc, char** argv)
     row.points = cloud->size();
     row.baseline_mb = peakMegabytes();
     if (!fastestOf(repeat, [&] { return measureDelaunay(*cloud); }, row.delaunay) ||
-        !fastestOf(repeat, [&] { return measureReconstruction(cloud, threads); }, row.ufm)) {
+        !fastestOf(repeat, [&] { return measureReconstruction(cloud, threads, close); }, row.ufm)) {
       std::fprintf(stderr, "error: a measurement of %s failed\n", path.c_str());
       return 1;
     }
-    std::printf("cloud: %s\npoints: %zu\nthreads: %u\n", path.c_str(), row.points, threads);
+    std::printf("cloud: %s\npoints: %zu\nthreads: %u\nclosing: %s\n",
+                path.c_str(),
+                row.points,
+                threads,
+                close ? "yes" : "no");
     std::printf("delaunay seconds: %.4f\n", row.delaunay["seconds"]);
     for (const auto& [key, value] : row.ufm)
       std::printf("ufm %s: %.4f\n", key.c_str(), value);
@@ -273,11 +294,12 @@ main(int argc, char** argv)
     rows.push_back(row);
   }
 
-  std::printf("| cloud | points | Delaunay alone s | UFM s (%u threads) | ratio | UFM cpu s | "
+  std::printf("| cloud | points | Delaunay alone s | UFM s (%u threads%s) | ratio | UFM cpu s | "
               "Delaunay+Gabriel | extraction | geometric index | initial umbrellas | "
               "iterations | closing | output | peak MB Delaunay | peak MB UFM | UFM "
               "bytes/point |\n",
-              threads);
+              threads,
+              close ? "" : ", no closing");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
               "---:|\n");
   for (Row& row : rows) {
