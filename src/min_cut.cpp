@@ -63,10 +63,8 @@ MinCut::solve(unsigned int threads)
     Search halves[2];
     halves[0].end = halves[1].begin = n / 2;
     halves[1].end = n;
-    for (Search& half : halves) {
-      half.restricted = true;
+    for (Search& half : halves)
       start(half);
-    }
 #pragma omp parallel for schedule(static, 1) num_threads(threads >= 2 ? 2 : 1)
     for (int h = 0; h < 2; ++h)
       run(halves[h]);

@@ -78,11 +78,11 @@ class MinCut {
   static constexpr std::int32_t kTerminal = -2;
   static constexpr std::int32_t kOrphan = -3;
 
-  /** One search: the nodes it may reach ([begin, end), or all) and its own queue of
-   * active nodes, orphans, clock and flow, so that two run at once on disjoint halves. */
+  /** One search: the nodes it may reach, [begin, end) (arcs leaving them are not
+   * there), and its own queue of active nodes, orphans, clock and flow, so that two run
+   * at once on disjoint halves. */
   struct Search {
     std::uint32_t begin = 0, end = 0;
-    bool restricted = false; ///< arcs leaving [begin, end) are not there
     LargeArray<std::uint32_t> active; ///< FIFO, read from head
     std::size_t head = 0;
     LargeArray<std::uint32_t> orphans;
@@ -92,7 +92,7 @@ class MinCut {
     bool
     reaches(std::uint32_t node) const
     {
-      return !restricted || (node >= begin && node < end);
+      return node >= begin && node < end;
     }
   };
 

@@ -6,6 +6,7 @@
 // R runs counts, since other work on the machine only ever slows a run down. -close 0
 // measures the matching without the closing, the part of the method the paper has.
 #include "support/point_cloud_io.h"
+#include "support/reconstruction_report.h"
 
 #include <pcl_ufm/umbrella_facet_matching.h>
 
@@ -33,22 +34,11 @@ namespace {
 using Figures = std::map<std::string, double>;
 using Clock = std::chrono::steady_clock;
 
-/** A stage of the tables and its member of pcl_ufm::StageTimes. */
-struct StageField {
-  const char* name;
-  double pcl_ufm::StageTimes::*member;
-};
+using pcl_ufm::samples::StageField;
 
-/** The stages between the preparation and the total, in order. */
-const StageField kStages[] = {
-    {"delaunay", &pcl_ufm::StageTimes::delaunay},
-    {"extraction", &pcl_ufm::StageTimes::extraction},
-    {"geometric index", &pcl_ufm::StageTimes::geometric_index},
-    {"initial umbrellas", &pcl_ufm::StageTimes::initial_umbrellas},
-    {"iterations", &pcl_ufm::StageTimes::iterations},
-    {"closing", &pcl_ufm::StageTimes::closing},
-    {"output", &pcl_ufm::StageTimes::output},
-};
+/** The stages of the tables: those between the preparation and the total. */
+const std::vector<StageField> kStages(std::begin(pcl_ufm::samples::kStageFields) + 1,
+                                      std::end(pcl_ufm::samples::kStageFields) - 1);
 
 void
 printHelp(const char* program)
@@ -330,7 +320,7 @@ main(int argc, char** argv)
   for (const StageField& stage : kStages)
     std::printf(" %s cpu s (cores) |", stage.name);
   std::printf("\n|---|---:|");
-  for (std::size_t i = 0; i < std::size(kStages); ++i)
+  for (std::size_t i = 0; i < kStages.size(); ++i)
     std::printf("---:|");
   std::printf("\n");
   const auto cores = [](double cpu, double wall) { return wall > 0.0 ? cpu / wall : 0.0; };

@@ -107,15 +107,8 @@ printReconstructionReport(const ReconstructionStatistics& s,
   for (const auto& [kind, times] :
        {std::pair<const char*, const StageTimes*>{"time", &s.seconds},
         std::pair<const char*, const StageTimes*>{"cpu", &s.cpu_seconds}}) {
-    std::printf("%s preparation s: %.4f\n", kind, times->preparation);
-    std::printf("%s delaunay s: %.4f\n", kind, times->delaunay);
-    std::printf("%s extraction s: %.4f\n", kind, times->extraction);
-    std::printf("%s geometric index s: %.4f\n", kind, times->geometric_index);
-    std::printf("%s initial umbrellas s: %.4f\n", kind, times->initial_umbrellas);
-    std::printf("%s iterations s: %.4f\n", kind, times->iterations);
-    std::printf("%s closing s: %.4f\n", kind, times->closing);
-    std::printf("%s output s: %.4f\n", kind, times->output);
-    std::printf("%s total s: %.4f\n", kind, times->total);
+    for (const StageField& stage : kStageFields)
+      std::printf("%s %s s: %.4f\n", kind, stage.name, times->*stage.member);
   }
   std::printf("time read s: %.4f\n", seconds_read);
   std::printf("time write s: %.4f\n", seconds_write);

@@ -13,6 +13,25 @@
 namespace pcl_ufm {
 namespace samples {
 
+/** A member of StageTimes and the name the reports give its stage. */
+struct StageField {
+  const char* name;
+  double StageTimes::*member;
+};
+
+/** Every member of StageTimes, in the order the stages run, the total last. */
+inline constexpr StageField kStageFields[] = {
+    {"preparation", &StageTimes::preparation},
+    {"delaunay", &StageTimes::delaunay},
+    {"extraction", &StageTimes::extraction},
+    {"geometric index", &StageTimes::geometric_index},
+    {"initial umbrellas", &StageTimes::initial_umbrellas},
+    {"iterations", &StageTimes::iterations},
+    {"closing", &StageTimes::closing},
+    {"output", &StageTimes::output},
+    {"total", &StageTimes::total},
+};
+
 /** Polygons as index triangles (fan-triangulated). */
 std::vector<Triangle>
 toTriangles(const std::vector<pcl::Vertices>& polygons);
