@@ -60,7 +60,8 @@ printHelp(const char* program)
       "for the max every vertex, edge midpoint and face centroid too); faces with no\n"
       "area or unusable corners are left out. 'truth distance' runs from the mesh to\n"
       "the truth, 'truth to mesh' back, both in truth bounding-box diagonals; 'far\n"
-      "area share' is the share of the mesh's area farther than the threshold. The\n"
+      "area share' is the share of the mesh's area farther than the threshold;\n"
+      "'truth distance max at' is the mesh point where the largest is met. The\n"
       "median spacing is the median over the points of the distance to the nearest\n"
       "other point; 'points distance' runs from the mesh to the nearest input point\n"
       "and, like the longest edge, is in median spacings.\n"
@@ -140,6 +141,11 @@ printFidelityReport(const pcl_ufm::MeshFidelity& f, bool with_truth, double seco
     const char* no_truth =
         f.has_truth ? "no measurable face" : "no measurable truth face";
     printFigure("truth distance max", f.truth_distance_max, no_truth);
+    if (!std::isnan(f.truth_distance_max_at[0]))
+      std::printf("truth distance max at: %.9g %.9g %.9g\n",
+                  f.truth_distance_max_at[0],
+                  f.truth_distance_max_at[1],
+                  f.truth_distance_max_at[2]);
     printFigure("truth distance p99.9", f.truth_distance_p999, no_truth);
     printFigure("truth distance mean", f.truth_distance_mean, no_truth);
     printFigure("truth far area share", f.truth_far_area_share, no_truth);

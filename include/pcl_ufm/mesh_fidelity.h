@@ -81,6 +81,12 @@ struct MeshFidelity {
   double truth_distance_max = std::numeric_limits<double>::quiet_NaN();
   double truth_distance_p999 = std::numeric_limits<double>::quiet_NaN();
   double truth_distance_mean = std::numeric_limits<double>::quiet_NaN();
+  /** Where on the mesh truth_distance_max is met, in the mesh's coordinates: the place
+   * to look at first. */
+  std::array<double, 3> truth_distance_max_at = {
+      std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN()};
   /** Share of the mesh's area farther than truth_far_fraction from the truth, 0..1. */
   double truth_far_area_share = std::numeric_limits<double>::quiet_NaN();
   /** From the truth's surface to the nearest point of the mesh: largest, mean by area

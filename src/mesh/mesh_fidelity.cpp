@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -34,6 +35,7 @@ using SoupTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SoupPrimitive>>;
 using Edge = std::array<std::uint32_t, 2>;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int
 resolveThreads(unsigned int requested)
@@ -221,6 +223,7 @@ measuredSurface(const std::vector<double>& xyz,
 /** Distance summaries of one surface to a target, in the units of the coordinates. */
 struct DistanceFigures {
   double max = 0.0;
+  std::array<double, 3> max_at = {kNaN, kNaN, kNaN}; ///< where max is met
   double p999 = 0.0;      ///< 99.9% of the area is at most this far
   double mean = 0.0;      ///< by area
   double far_share = 0.0; ///< of the area, farther than the threshold
@@ -242,9 +245,12 @@ measureDistances(const std::vector<double>& xyz,
 {
   const std::size_t face_count = surface.faces.size();
   std::vector<double> sample_distances(surface.sample_offsets.back());
-  double largest = 0.0;
+  // Per measured face: the largest distance met at it and where; the largest over the
+  // faces (the lowest face on a tie) is then the same on any number of threads.
+  std::vector<double> face_largest(face_count, 0.0);
+  std::vector<std::array<double, 3>> face_largest_at(face_count);
   int failures = 0;
-#pragma omp parallel num_threads(threads) reduction(max : largest)
+#pragma omp parallel num_threads(threads)
   {
     DistanceTo local_distance_to = distance_to;
     try {
@@ -259,7 +265,15 @@ measureDistances(const std::vector<double>& xyz,
         double centroid[3];
         for (int k = 0; k < 3; ++k)
           centroid[k] = (a[k] + b[k] + c[k]) / 3.0;
-        largest = std::max(largest, local_distance_to.startingAt(centroid));
+        double largest = -1.0;
+        std::array<double, 3>& largest_at = face_largest_at[i];
+        const auto meet = [&](double d, const double* p) {
+          if (d > largest) {
+            largest = d;
+            largest_at = {p[0], p[1], p[2]};
+          }
+        };
+        meet(local_distance_to.startingAt(centroid), centroid);
         SampleStream stream{mix64(seed ^ mix64(surface.faces[i]))};
         for (std::size_t s = surface.sample_offsets[i];
              s < surface.sample_offsets[i + 1];
@@ -274,20 +288,21 @@ measureDistances(const std::vector<double>& xyz,
           for (int k = 0; k < 3; ++k)
             p[k] = a[k] + u * (b[k] - a[k]) + w * (c[k] - a[k]);
           sample_distances[s] = local_distance_to.near(p);
-          largest = std::max(largest, sample_distances[s]);
+          meet(sample_distances[s], p);
         }
         const double* corners[3] = {a, b, c};
         for (int k = 0; k < 3; ++k) {
           if (surface.first_met[i] & (1 << k))
-            largest = std::max(largest, local_distance_to.near(corners[k]));
+            meet(local_distance_to.near(corners[k]), corners[k]);
           if (surface.first_met[i] & (8 << k)) {
             const double* p = corners[k];
             const double* q = corners[(k + 1) % 3];
             const double midpoint[3] = {
                 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
-            largest = std::max(largest, local_distance_to.near(midpoint));
+            meet(local_distance_to.near(midpoint), midpoint);
           }
         }
+        face_largest[i] = largest;
       }
     }
     catch (const std::exception&) {
@@ -317,7 +332,11 @@ measureDistances(const std::vector<double>& xyz,
   }
   std::sort(weighted.begin(), weighted.end());
   DistanceFigures figures;
-  figures.max = largest;
+  for (std::size_t i = 0; i < face_count; ++i)
+    if (face_largest[i] > figures.max || i == 0) {
+      figures.max = face_largest[i];
+      figures.max_at = face_largest_at[i];
+    }
   figures.mean = weighted_distance_sum / weight_sum;
   figures.far_share = far_weight / weight_sum;
   double below = 0.0;
@@ -705,6 +724,7 @@ computeTruthFigures(const std::vector<double>& xyz,
                        parameters.seed,
                        threads);
   fidelity.truth_distance_max = to_truth.max / diagonal;
+  fidelity.truth_distance_max_at = to_truth.max_at;
   fidelity.truth_distance_p999 = to_truth.p999 / diagonal;
   fidelity.truth_distance_mean = to_truth.mean / diagonal;
   fidelity.truth_far_area_share = to_truth.far_share;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -285,6 +287,26 @@ TEST(MeshFidelity, FaceMovedOffShowsInTheMaximumNotInThePercentile)
   const MeshFidelity fidelity = fidelityAgainst(mesh, truth);
   const double diagonal = boundingBoxDiagonal(truth.xyz);
   EXPECT_NEAR(fidelity.truth_distance_max, lift / diagonal, 1e-9);
+  // Where the maximum is met: on the lifted face (in its plane, within its corners'
+  // reach), the place a user looks at first.
+  const std::array<double, 3>& at = fidelity.truth_distance_max_at;
+  const double* la = mesh.vertex(lifted[0]);
+  double plane_offset = 0.0, farthest_corner = 0.0;
+  for (int k = 0; k < 3; ++k)
+    plane_offset += (at[k] - la[k]) * outward * normal[k] / length;
+  for (int j = 0; j < 3; ++j) {
+    const double* p = mesh.vertex(lifted[j]);
+    farthest_corner = std::max(farthest_corner,
+                               std::sqrt((at[0] - p[0]) * (at[0] - p[0]) +
+                                         (at[1] - p[1]) * (at[1] - p[1]) +
+                                         (at[2] - p[2]) * (at[2] - p[2])));
+  }
+  EXPECT_NEAR(plane_offset, 0.0, 1e-9);
+  EXPECT_LE(farthest_corner,
+            std::max({std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]),
+                      std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]),
+                      std::hypot(b[0] - c[0], b[1] - c[1], b[2] - c[2])}) +
+                1e-9);
   EXPECT_NEAR(fidelity.truth_distance_p999, 0.0, 1e-12);
   EXPECT_NEAR(fidelity.truth_distance_mean, share * lift / diagonal, 1e-9);
   EXPECT_NEAR(fidelity.truth_far_area_share, share, 1e-9);
@@ -522,6 +544,7 @@ TEST(MeshFidelity, FiguresDoNotDependOnTheThreads)
       sheet.xyz, sheet.faces, sheet.xyz, truth.xyz, truth.faces, parameters);
   EXPECT_GT(one.truth_distance_max, 0.0);
   EXPECT_EQ(one.truth_distance_max, three.truth_distance_max);
+  EXPECT_EQ(one.truth_distance_max_at, three.truth_distance_max_at);
   EXPECT_EQ(one.truth_distance_p999, three.truth_distance_p999);
   EXPECT_EQ(one.truth_distance_mean, three.truth_distance_mean);
   EXPECT_EQ(one.truth_far_area_share, three.truth_far_area_share);
@@ -546,6 +569,7 @@ TEST(MeshFidelity, NothingToMeasure)
   EXPECT_TRUE(empty.failure_message.empty());
   EXPECT_TRUE(std::isnan(empty.median_spacing));
   EXPECT_TRUE(std::isnan(empty.points_distance_max_spacings));
+  EXPECT_TRUE(std::isnan(empty.truth_distance_max_at[0]));
   EXPECT_EQ(empty.web_edges, 0u);
   // Points but no face: the spacing, no distance.
   const std::vector<double> points = {0, 0, 0, 1, 0, 0, 3, 0, 0};

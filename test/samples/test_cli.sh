@@ -152,7 +152,8 @@ check "quality: no truth figure without a truth" \
   test "$(grep -c '^truth' quality.txt)" -eq 0
 "$UFM_MESH_QUALITY" cloud.xyz mesh.ply mesh.off -samples 20000 > truth.txt 2>&1
 check "quality with a truth exits 0" test $? -eq 0
-for key in "truth distance max" "truth distance p99.9" "truth distance mean" \
+for key in "truth distance max" "truth distance max at" "truth distance p99.9" \
+           "truth distance mean" \
            "truth far area share" "truth to mesh distance max" \
            "truth to mesh distance mean"; do
   check "quality with a truth has '$key'" grep -q "^$key: " truth.txt
