@@ -47,14 +47,16 @@ main(int argc, char** argv)
   }
 
   pcl::PointCloud<pcl::PointNormal> cloud;
-  bool has_normals = false;
+  pcl_ufm::samples::PointFields fields;
   std::string error;
-  if (!pcl_ufm::samples::loadPointCloud(arguments[1], cloud, has_normals, error)) {
+  if (!pcl_ufm::samples::loadPointCloud(arguments[1], cloud, fields, error)) {
     ROS_FATAL("%s", error.c_str());
     return 1;
   }
+  pcl_ufm::samples::warnOutOfRangeValues(
+      arguments[1], fields.out_of_range_values, "they are published as NaN");
   sensor_msgs::PointCloud2 message;
-  if (has_normals) {
+  if (fields.normals) {
     pcl::toROSMsg(cloud, message);
   }
   else {

@@ -259,12 +259,14 @@ main(int argc, char** argv)
   std::vector<Row> rows;
   for (const std::string& path : clouds) {
     pcl::PointCloud<pcl::PointNormal> loaded;
-    bool has_normals = false;
+    pcl_ufm::samples::PointFields fields;
     std::string error;
-    if (!pcl_ufm::samples::loadPointCloud(path, loaded, has_normals, error)) {
+    if (!pcl_ufm::samples::loadPointCloud(path, loaded, fields, error)) {
       std::fprintf(stderr, "error: %s\n", error.c_str());
       return 1;
     }
+    pcl_ufm::samples::warnOutOfRangeValues(
+        path, fields.out_of_range_values, "their points are skipped");
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
     pcl::copyPointCloud(loaded, *cloud);
     pcl::PointCloud<pcl::PointNormal>().swap(loaded);

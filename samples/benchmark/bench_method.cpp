@@ -771,12 +771,15 @@ runMethod(const std::string& method,
           const std::string& output_path)
 {
   Cloud::Ptr cloud(new Cloud);
-  bool has_normals = false;
+  pcl_ufm::samples::PointFields fields;
   std::string error;
-  if (!pcl_ufm::samples::loadPointCloud(input_path, *cloud, has_normals, error)) {
+  if (!pcl_ufm::samples::loadPointCloud(input_path, *cloud, fields, error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return 1;
   }
+  pcl_ufm::samples::warnOutOfRangeValues(
+      input_path, fields.out_of_range_values, "their points are left out");
+  const bool has_normals = fields.normals;
   const double memory_after_load = peakMemoryMegabytes();
 
   MethodOutcome outcome;

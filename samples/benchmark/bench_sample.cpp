@@ -107,12 +107,15 @@ subsample(const std::string& input_path,
           std::uint64_t seed)
 {
   Cloud cloud;
-  bool has_normals = false;
+  pcl_ufm::samples::PointFields fields;
   std::string error;
-  if (!pcl_ufm::samples::loadPointCloud(input_path, cloud, has_normals, error)) {
+  if (!pcl_ufm::samples::loadPointCloud(input_path, cloud, fields, error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return 1;
   }
+  pcl_ufm::samples::warnOutOfRangeValues(
+      input_path, fields.out_of_range_values, "the subset keeps them as NaN");
+  const bool has_normals = fields.normals;
   if (count > cloud.size()) {
     std::fprintf(
         stderr, "error: %zu points asked of a cloud of %zu\n", count, cloud.size());

@@ -645,19 +645,6 @@ loadPointCloud(const std::string& path,
   return true;
 }
 
-bool
-loadPointCloud(const std::string& path,
-               pcl::PointCloud<pcl::PointNormal>& cloud,
-               bool& has_normals,
-               std::string& error)
-{
-  PointFields fields;
-  if (!loadPointCloud(path, cloud, fields, error))
-    return false;
-  has_normals = fields.normals;
-  return true;
-}
-
 void
 warnOutOfRangeValues(const std::string& path,
                      std::size_t count,

@@ -47,13 +47,6 @@ loadPointCloud(const std::string& path,
                PointFields& fields,
                std::string& error);
 
-/** The same, telling only whether the file had normals. */
-bool
-loadPointCloud(const std::string& path,
-               pcl::PointCloud<pcl::PointNormal>& cloud,
-               bool& has_normals,
-               std::string& error);
-
 /** When \a count > 0, prints on stderr that reading \a path took \a count values
  * beyond float's range as NaN, and \a consequence ("their points are skipped"):
  * `warning: PATH: N values out of float range (|v| > 3.4e38) read as NaN: ...`. */

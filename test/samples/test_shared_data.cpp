@@ -19,10 +19,10 @@ loadShared(const std::string& relative, std::vector<float>& xyz)
   if (!std::ifstream(path).good())
     return false;
   pcl::PointCloud<pcl::PointNormal> cloud;
-  bool has_normals = false;
+  pcl_ufm::samples::PointFields fields;
   std::string error;
-  EXPECT_TRUE(pcl_ufm::samples::loadPointCloud(path, cloud, has_normals, error))
-      << error;
+  EXPECT_TRUE(pcl_ufm::samples::loadPointCloud(path, cloud, fields, error)) << error;
+  EXPECT_EQ(fields.out_of_range_values, 0u) << path;
   xyz.clear();
   for (const auto& p : cloud) {
     xyz.push_back(p.x);
