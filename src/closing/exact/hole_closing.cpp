@@ -361,6 +361,18 @@ class RegionSolver {
       }
     if (free_.size() > limits_.sat_region_triangles)
       return false;
+    {
+      // The size of the surface about the region, that a tube is measured against.
+      std::vector<float> sizes;
+      for (const std::uint32_t t : fixed_)
+        if (std::isfinite(table_.size[t]))
+          sizes.push_back(table_.size[t]);
+      fixed_median_size_ = 0.0f;
+      if (!sizes.empty()) {
+        std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+        fixed_median_size_ = sizes[sizes.size() / 2];
+      }
+    }
 
     // Local edges: both endpoints in the region.
     edges_.clear();
@@ -714,8 +726,9 @@ class RegionSolver {
    * have genus 0 (at most ClosingLimits::allowed_genus) unless it is a whole closed
    * surface, and no piece may be a closed bubble of chosen triangles only, apart from
    * the fixed surface (unless the region has no fixed triangle: a small object of its
-   * own). A hole is filled by a disc; a
-   * tube across it, or a separate bubble, would add what the cloud does not show. When
+   * own), and no piece with two rims or more may be a tube (isTube). A hole is filled
+   * by a disc; a tube across it, or a separate bubble, would add what the cloud does
+   * not show. When
    * \a cuts is given, each offending piece gets its chosen triangles listed there, as
    * one set not to choose together again. */
   bool
@@ -748,7 +761,8 @@ class RegionSolver {
           !closed && exceedsGenus(topology.component_genus[c], limits_.allowed_genus);
       const bool bubble = closed && ((!has_fixed[c] && !fixed_.empty()) ||
                                      !limits_.allow_closed_pieces);
-      if (!handle && !bubble)
+      if (!handle && !bubble &&
+          !(topology.component_loops[c] >= 2 && isTube(topology, c)))
         continue;
       none = false;
       if (!cuts)
@@ -759,6 +773,28 @@ class RegionSolver {
           cuts->back().push_back(patch_free_[q]);
     }
     return none;
+  }
+
+  /** Whether piece \a c of the patch (with two boundary loops or more) joins its rims
+   * by a chosen triangle far larger than the surface about the region
+   * (kTubeSizeRatio): a tube across the empty space between two holes, through a
+   * notch, say. Its genus is 0 as a band's around a thin handle is, but where the two
+   * rims belong to one surface it adds a handle that no point shows. */
+  bool
+  isTube(const PatchTopology& topology, std::size_t c) const
+  {
+    if (limits_.allowed_genus > 0 || !(fixed_median_size_ > 0.0f))
+      return false;
+    const double limit = kTubeSizeRatio * static_cast<double>(fixed_median_size_);
+    for (std::size_t q = 0; q < patch_.size(); ++q) {
+      if (topology.component[q] != c || patch_free_[q] == kNone)
+        continue;
+      // A flat triangle's size is infinite, which says nothing of its extent.
+      const float size = table_.size[free_[patch_free_[q]]];
+      if (std::isfinite(size) && static_cast<double>(size) > limit)
+        return true;
+    }
+    return false;
   }
 
   /** Tries each undecided candidate in [begin, end) in turn, excluding it once its
@@ -825,6 +861,7 @@ class RegionSolver {
   std::vector<std::uint32_t> ends_;
   std::vector<std::array<std::uint32_t, 3>> patch_;
   std::vector<std::uint32_t> patch_free_; ///< per patch triangle: free index or kNone
+  float fixed_median_size_ = 0.0f; ///< median size of the region's fixed triangles
   std::vector<std::vector<std::uint32_t>> shape_cuts_;
   std::size_t nodes_ = 0;
   std::size_t total_nodes_ = 0; ///< over all regions: bounds the whole closing

@@ -11,6 +11,14 @@
 
 namespace pcl_ufm {
 
+/** A piece of a region's surface with two rims or more is a tube (closesLikeAHole
+ * rejects it) when one of its chosen triangles is larger (TriangleTable::size) than
+ * this many times the median of the region's fixed triangles: far larger than a step
+ * between points. A band between two rims of sampled points is made of triangles of
+ * the size of their neighbours'; a lid across a gap the scan never saw (a few times
+ * their size) is taken as well. */
+constexpr double kTubeSizeRatio = 16.0;
+
 /** What closing did. */
 struct ClosingReport {
   std::size_t regions = 0;          ///< clusters of points that were not a closed disc
@@ -82,7 +90,9 @@ struct ClosingLimits {
  * region without a solution grows by one ring of points and is tried again. Only
  * Delaunay triangles are ever added, so no self-intersection can arise. A region's
  * solution must add no handle (beyond ClosingLimits::allowed_genus) and no separate
- * bubble; a cluster over ClosingLimits::piece_points is closed in pieces.
+ * bubble, nor join two rims by a tube of triangles far larger than their neighbours
+ * (kTubeSizeRatio) where no handle is allowed; a cluster over
+ * ClosingLimits::piece_points is closed in pieces.
  *
  * \param in_mesh per triangle, 1 when in the mesh; updated
  * \param progress told the fraction of points scanned for clusters; when it answers
