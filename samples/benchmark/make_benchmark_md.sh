@@ -202,10 +202,11 @@ EOF
 
 ## Fidelity against a known truth
 
-Clouds made from closed meshes whose surface and genus are known (\`make_truth_clouds.sh\`
-and \`run_fidelity_benchmark.sh -cgal_demo\`): seven generated shapes (sphere, torus,
-double torus, pretzel, thin legs, box with a hole, concave part), the shared Igea, rocker
-arm and dragon meshes and the closed meshes of Debian's libcgal-demo, each as a
+Clouds made from closed meshes whose surface and genus are known (\`make_truth_clouds.sh\`):
+seven generated shapes (sphere, torus, double torus, pretzel, thin legs, box with a
+hole, concave part) and the shared Igea, rocker arm and dragon meshes (with
+\`run_fidelity_benchmark.sh -cgal_demo\`, the closed meshes of Debian's libcgal-demo too;
+the count of clouds is in the run's line below), each as a
 paper-noise sampling (100k points, Gaussian noise of 1e-4 of the diagonal) and as an
 8-view 100k virtual range scan (range noise, slightly misaligned views, grazing hits
 dropped); the dragon also as a dense 15-view 300k scan with 20 stray points. Each mesh
