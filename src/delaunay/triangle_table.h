@@ -109,6 +109,16 @@ forEachMeshTriangleAt(const TriangleTable& table,
   }
 }
 
+/** Median of \a sizes (reordered); 0 when it is empty. */
+inline float
+medianOfSizes(std::vector<float>& sizes)
+{
+  if (sizes.empty())
+    return 0.0f;
+  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+  return sizes[sizes.size() / 2];
+}
+
 /** Median size (TriangleTable::size) of the finite-sized triangles t with keep(t); 0
  * when there are none. */
 template <class Keep>
@@ -119,10 +129,19 @@ medianTriangleSize(const TriangleTable& table, Keep keep)
   for (std::size_t t = 0; t < table.triangleCount(); ++t)
     if (keep(t) && std::isfinite(table.size[t]))
       sizes.push_back(table.size[t]);
-  if (sizes.empty())
-    return 0.0f;
-  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-  return sizes[sizes.size() / 2];
+  return medianOfSizes(sizes);
+}
+
+/** The same over the listed \a triangles only. */
+inline float
+medianTriangleSizeOf(const TriangleTable& table,
+                     const std::vector<std::uint32_t>& triangles)
+{
+  std::vector<float> sizes;
+  for (const std::uint32_t t : triangles)
+    if (std::isfinite(table.size[t]))
+      sizes.push_back(table.size[t]);
+  return medianOfSizes(sizes);
 }
 
 /** Squared length of the longest edge of triangle t. */

@@ -361,18 +361,7 @@ class RegionSolver {
       }
     if (free_.size() > limits_.sat_region_triangles)
       return false;
-    {
-      // The size of the surface about the region, that a tube is measured against.
-      std::vector<float> sizes;
-      for (const std::uint32_t t : fixed_)
-        if (std::isfinite(table_.size[t]))
-          sizes.push_back(table_.size[t]);
-      fixed_median_size_ = 0.0f;
-      if (!sizes.empty()) {
-        std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-        fixed_median_size_ = sizes[sizes.size() / 2];
-      }
-    }
+    fixed_median_size_ = -1.0f; // measured when a tube is first asked about
 
     // Local edges: both endpoints in the region.
     edges_.clear();
@@ -761,8 +750,7 @@ class RegionSolver {
           !closed && exceedsGenus(topology.component_genus[c], limits_.allowed_genus);
       const bool bubble = closed && ((!has_fixed[c] && !fixed_.empty()) ||
                                      !limits_.allow_closed_pieces);
-      if (!handle && !bubble &&
-          !(topology.component_loops[c] >= 2 && isTube(topology, c)))
+      if (!handle && !bubble && !isTube(topology, c))
         continue;
       none = false;
       if (!cuts)
@@ -775,15 +763,21 @@ class RegionSolver {
     return none;
   }
 
-  /** Whether piece \a c of the patch (with two boundary loops or more) joins its rims
-   * by a chosen triangle far larger than the surface about the region
-   * (kTubeSizeRatio): a tube across the empty space between two holes, through a
-   * notch, say. Its genus is 0 as a band's around a thin handle is, but where the two
-   * rims belong to one surface it adds a handle that no point shows. */
+  /** Whether piece \a c of the patch, where no handle is allowed, has two boundary
+   * loops or more and joins them by a chosen triangle far larger than the surface about
+   * the region (kTubeSizeRatio): a tube across the empty space between two holes,
+   * through a notch, say. Its genus is 0 as a band's around a thin handle is, but where
+   * the two rims belong to one surface it adds a handle that no point shows. */
   bool
-  isTube(const PatchTopology& topology, std::size_t c) const
+  isTube(const PatchTopology& topology, std::size_t c)
   {
-    if (limits_.allowed_genus > 0 || !(fixed_median_size_ > 0.0f))
+    if (limits_.allowed_genus > 0 || topology.component_loops[c] < 2)
+      return false;
+    // The size of the surface about the region, once per region: few regions ever
+    // have a piece with two rims.
+    if (fixed_median_size_ < 0.0f)
+      fixed_median_size_ = medianTriangleSizeOf(table_, fixed_);
+    if (!(fixed_median_size_ > 0.0f))
       return false;
     const double limit = kTubeSizeRatio * static_cast<double>(fixed_median_size_);
     for (std::size_t q = 0; q < patch_.size(); ++q) {
@@ -861,7 +855,8 @@ class RegionSolver {
   std::vector<std::uint32_t> ends_;
   std::vector<std::array<std::uint32_t, 3>> patch_;
   std::vector<std::uint32_t> patch_free_; ///< per patch triangle: free index or kNone
-  float fixed_median_size_ = 0.0f; ///< median size of the region's fixed triangles
+  /** Median size of the region's fixed triangles; -1 until isTube needs it. */
+  float fixed_median_size_ = -1.0f;
   std::vector<std::vector<std::uint32_t>> shape_cuts_;
   std::size_t nodes_ = 0;
   std::size_t total_nodes_ = 0; ///< over all regions: bounds the whole closing
