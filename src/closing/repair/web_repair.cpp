@@ -2,6 +2,8 @@
 #include "closing/repair/web_repair.h"
 
 #include "closing/exact/hole_closing.h"
+#include "closing/repair/polygon_cap.h"
+#include "closing/surface_points.h"
 #include "support/disjoint_sets.h"
 
 #include <cmath>
@@ -115,6 +117,38 @@ isSailTip(const TriangleTable& table,
   return any && all;
 }
 
+/** The rim of v's fan, in order around it: empty unless v's mesh triangles form one
+ * closed fan. */
+std::vector<std::uint32_t>
+fanRim(const TriangleTable& table,
+       const std::vector<std::uint8_t>& in_mesh,
+       std::uint32_t v)
+{
+  if (!isClosedDisc(table, in_mesh, v))
+    return {};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> sides;
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&](std::uint32_t, std::uint32_t a, std::uint32_t b) {
+        sides.emplace_back(a, b);
+      });
+  // One closed fan: every rim point ends two sides, and the sides make one cycle.
+  std::vector<std::uint32_t> rim{sides[0].first};
+  std::vector<std::uint8_t> used(sides.size(), 0);
+  used[0] = 1;
+  for (std::uint32_t at = sides[0].second; at != rim[0];) {
+    rim.push_back(at);
+    std::size_t i = 0;
+    while (i < sides.size() &&
+           (used[i] || (sides[i].first != at && sides[i].second != at)))
+      ++i;
+    if (i == sides.size())
+      return {};
+    used[i] = 1;
+    at = sides[i].first == at ? sides[i].second : sides[i].first;
+  }
+  return rim;
+}
+
 /** The second try of repairWebs for the regions without a fill that hold strays:
  * isolated points, or the tips of sails (isSailTip: points that only webs put on the
  * surface, between the layers of overlapping scans, say). Those points' triangles
@@ -170,6 +204,14 @@ leaveOutStrays(const TriangleTable& table,
     for (const std::uint32_t t : taken[r])
       in_mesh[t] = 1;
   }
+  // Where the rest has no fill either, each sail still goes on its own: its tip leaves
+  // and its rim is closed anew, without a web (leaveOutSailTip).
+  for (std::size_t r = 0; r < rest.size(); ++r)
+    if (!again[r])
+      for (const std::uint32_t v : strays[r])
+        if (isSailTip(table, in_mesh, web_edge, v) &&
+            leaveOutSailTip(table, indices, limits, v, in_mesh, added, removed))
+          report.strays.push_back(v);
   // What the kept regions changed: their fills, and the stray triangles taken out.
   report.added_triangles += added;
   report.removed_triangles += removed;
@@ -180,6 +222,54 @@ leaveOutStrays(const TriangleTable& table,
 }
 
 } // namespace
+
+bool
+leaveOutSailTip(const TriangleTable& table,
+                const MatchingIndices& indices,
+                const ClosingLimits& limits,
+                std::uint32_t v,
+                std::vector<std::uint8_t>& in_mesh,
+                std::size_t& added,
+                std::size_t& removed)
+{
+  const std::vector<std::uint32_t> rim = fanRim(table, in_mesh, v);
+  if (rim.empty())
+    return false;
+  std::vector<std::uint32_t> fan;
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&](std::uint32_t t, std::uint32_t, std::uint32_t) {
+        fan.push_back(t);
+      });
+  for (const std::uint32_t t : fan)
+    in_mesh[t] = 0;
+  std::vector<std::uint32_t> cap;
+  bool capped = bestCap(table, in_mesh, rim, cap) < kInfeasible;
+  for (std::size_t i = 0; i < cap.size() && capped; ++i)
+    capped = !limits.allowed_triangle || limits.allowed_triangle(cap[i]);
+  if (capped) {
+    for (const std::uint32_t t : cap)
+      in_mesh[t] = 1;
+    added += cap.size();
+    removed += fan.size();
+    return true;
+  }
+  std::size_t region_added = 0, region_removed = 0;
+  if (recloseRegions(table,
+                     indices,
+                     in_mesh,
+                     {rim},
+                     limits,
+                     kWebRepairGrowth,
+                     region_added,
+                     region_removed)[0]) {
+    added += region_added;
+    removed += region_removed + fan.size();
+    return true;
+  }
+  for (const std::uint32_t t : fan)
+    in_mesh[t] = 1;
+  return false;
+}
 
 std::vector<std::uint32_t>
 findWebEdges(const TriangleTable& table,

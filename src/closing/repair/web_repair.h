@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "closing/exact/hole_closing.h"
 #include "closing/local_spacing.h"
 #include "delaunay/triangle_table.h"
 #include "matching/matching_indices.h"
@@ -30,6 +31,24 @@ findWebEdges(const TriangleTable& table,
              const std::vector<float>& spacing,
              unsigned int threads = 1);
 
+/** Takes the point \a v off the mesh (the tip of a sail) and closes the rim of its
+ * fan anew with triangles \a limits allows (ClosingLimits::allowed_triangle where set;
+ * repairWebs' rejects web edges): the least costly cap of Delaunay
+ * triangles on the rim alone (bestCap; a tetrahedron's fourth face, where the sail is
+ * three of its faces), or else the rim and the mesh around it solved again as an exact
+ * problem (recloseRegions, up to kWebRepairGrowth rings). Either way every rim point
+ * stays one closed fan and no handle is added (a disc for a disc). Returns whether it
+ * did, and adds to \a added and \a removed the triangles it changed; where not (v is
+ * no closed fan, or no such fill exists), the mesh is as it was. */
+bool
+leaveOutSailTip(const TriangleTable& table,
+                const MatchingIndices& indices,
+                const ClosingLimits& limits,
+                std::uint32_t v,
+                std::vector<std::uint8_t>& in_mesh,
+                std::size_t& added,
+                std::size_t& removed);
+
 /** What repairWebs did. */
 struct WebRepairReport {
   std::size_t web_edges = 0;        ///< web edges of the closed mesh, before the repair
@@ -51,9 +70,10 @@ struct WebRepairReport {
  * such fill exists the region keeps its triangles. Where \a leave_out_strays, such a
  * region's strays (isolated points, and the tips of sails: points whose every mesh
  * triangle has a web edge at them) leave the mesh and the rest of the region is solved
- * again; if that has no solution either, they stay. Every point closed before stays
- * closed (but for the strays left out). Triangles brought in get \a outward 0 where it
- * is not empty (the orientation takes their neighbours' side). */
+ * again; if that has no solution either, each sail tip still leaves where its rim
+ * closes anew without a web (leaveOutSailTip), and the other strays stay. Every point
+ * closed before stays closed (but for the strays left out). Triangles brought in get
+ * \a outward 0 where it is not empty (the orientation takes their neighbours' side). */
 WebRepairReport
 repairWebs(const TriangleTable& table,
            const std::vector<double>& xyz,

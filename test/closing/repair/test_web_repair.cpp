@@ -169,20 +169,23 @@ TEST(WebRepair, CapOverAFarFaceMovesNearTheSurface)
 }
 
 /** A sampled sphere and a stray point \a height above its north pole, the stray put
- * on the closed sphere by a cap over the sphere's face below it: a sail of three long
- * triangles. */
+ * on the closed sphere by a sail of long triangles: a cap over the sphere's face below
+ * it (three triangles), or with \a two_faces over that face and its neighbour across
+ * the face's first edge (four triangles over their quadrilateral). */
 struct SphereWithSail {
   HullMesh mesh;
   std::uint32_t stray;
+  std::vector<long> below; ///< the sphere's faces the sail replaces
 
-  explicit SphereWithSail(double height) : mesh(1500, {0.0, 0.0, 1.0 + height})
+  explicit SphereWithSail(double height, bool two_faces = false)
+  : mesh(1500, {0.0, 0.0, 1.0 + height})
   {
     stray = static_cast<std::uint32_t>(mesh.xyz.size() / 3 - 1);
     // The sphere's own faces (its hull without the stray) are Delaunay faces here too:
     // the stray outside destroys no tetrahedron inside the sphere.
     const HullMesh sphere(1500, {});
     std::fill(mesh.in_mesh.begin(), mesh.in_mesh.end(), 0);
-    long below = -1;
+    long highest_face = -1;
     double highest = -1.0;
     for (std::size_t t = 0; t < sphere.in_mesh.size(); ++t) {
       if (!sphere.in_mesh[t])
@@ -195,20 +198,60 @@ struct SphereWithSail {
           mesh.xyz[3 * c[0] + 2] + mesh.xyz[3 * c[1] + 2] + mesh.xyz[3 * c[2] + 2];
       if (z > highest) {
         highest = z;
-        below = f;
+        highest_face = f;
       }
     }
-    const std::uint32_t* c = &mesh.table.corners[3 * below];
-    const long sides[3] = {pcl_ufm::test::findTriangle(mesh.table, stray, c[0], c[1]),
-                           pcl_ufm::test::findTriangle(mesh.table, stray, c[0], c[2]),
-                           pcl_ufm::test::findTriangle(mesh.table, stray, c[1], c[2])};
-    for (const long f : sides) {
-      EXPECT_GE(f, 0) << "the stray and the face below it make a Delaunay tetrahedron";
-      mesh.in_mesh[f] = 1;
+    below.push_back(highest_face);
+    const std::uint32_t* c = &mesh.table.corners[3 * highest_face];
+    // The rim of the sail: the face's corners, or the quadrilateral of the two faces.
+    std::vector<std::uint32_t> rim{c[0], c[1], c[2]};
+    if (two_faces) {
+      for (std::size_t t = 0; t < mesh.in_mesh.size() && below.size() < 2; ++t) {
+        const std::uint32_t* d = &mesh.table.corners[3 * t];
+        int shared = 0;
+        std::uint32_t other = 0;
+        for (int k = 0; k < 3; ++k) {
+          const bool on = d[k] == c[0] || d[k] == c[1];
+          shared += on ? 1 : 0;
+          other = on || d[k] == c[2] ? other : d[k];
+        }
+        if (mesh.in_mesh[t] && long(t) != highest_face && shared == 2 &&
+            other != c[2]) {
+          below.push_back(long(t));
+          rim = {c[0], other, c[1], c[2]};
+        }
+      }
+      EXPECT_EQ(below.size(), 2u);
     }
-    mesh.in_mesh[below] = 0;
+    for (std::size_t i = 0; i < rim.size(); ++i) {
+      const long f = pcl_ufm::test::findTriangle(
+          mesh.table, stray, rim[i], rim[(i + 1) % rim.size()]);
+      EXPECT_GE(f, 0) << "the stray and the rim's sides make Delaunay triangles";
+      if (f >= 0)
+        mesh.in_mesh[f] = 1;
+    }
+    for (const long f : below)
+      mesh.in_mesh[f] = 0;
   }
 };
+
+/** The checks of a mesh whose stray point left: closed, one sphere through every other
+ * point. */
+void
+expectSphereWithoutStray(const SphereWithSail& sail)
+{
+  const HullMesh& mesh = sail.mesh;
+  const pcl_ufm::MeshTopology after = mesh.topology();
+  EXPECT_TRUE(after.watertight);
+  EXPECT_EQ(after.genus, 0);
+  EXPECT_EQ(after.connected_components, 1u);
+  EXPECT_EQ(after.used_vertices, mesh.table.vertex_count - 1);
+  EXPECT_EQ(after.faces, 2u * (mesh.table.vertex_count - 1) - 4u);
+  EXPECT_EQ(reachAt(mesh, sail.stray), 0.0) << "the stray is on no triangle";
+  const std::vector<float> spacing = pcl_ufm::localSpacing(mesh.table, mesh.xyz);
+  EXPECT_TRUE(
+      pcl_ufm::findWebEdges(mesh.table, mesh.xyz, mesh.in_mesh, spacing).empty());
+}
 
 TEST(WebRepair, StrayPointIsLeftOutOrKept)
 {
@@ -241,12 +284,71 @@ TEST(WebRepair, StrayPointIsLeftOutOrKept)
   EXPECT_EQ(left.web_edges_left, 0u);
   ASSERT_EQ(left.strays.size(), 1u);
   EXPECT_EQ(left.strays[0], sail.stray);
-  const pcl_ufm::MeshTopology after = mesh.topology();
-  EXPECT_TRUE(after.watertight);
-  EXPECT_EQ(after.genus, 0);
-  EXPECT_EQ(after.connected_components, 1u);
-  EXPECT_EQ(after.used_vertices, mesh.table.vertex_count - 1);
-  EXPECT_EQ(after.faces, 2u * (mesh.table.vertex_count - 1) - 4u);
+  expectSphereWithoutStray(sail);
+}
+
+/** leaveOutSailTip on the sail's stray. */
+bool
+leaveOutTheStray(SphereWithSail& sail,
+                 const pcl_ufm::ClosingLimits& limits,
+                 std::size_t& added,
+                 std::size_t& removed)
+{
+  HullMesh& mesh = sail.mesh;
+  return pcl_ufm::leaveOutSailTip(mesh.table,
+                                  unmatchedIndices(mesh.table),
+                                  limits,
+                                  sail.stray,
+                                  mesh.in_mesh,
+                                  added,
+                                  removed);
+}
+
+TEST(WebRepair, SailTipLeavesAndTheFaceBelowComesBack)
+{
+  SphereWithSail sail(0.6);
+  HullMesh& mesh = sail.mesh;
+  ASSERT_TRUE(mesh.topology().watertight);
+  const std::vector<float> spacing = pcl_ufm::localSpacing(mesh.table, mesh.xyz);
+  ASSERT_EQ(pcl_ufm::findWebEdges(mesh.table, mesh.xyz, mesh.in_mesh, spacing).size(),
+            3u);
+  std::size_t added = 0, removed = 0;
+  EXPECT_TRUE(leaveOutTheStray(sail, pcl_ufm::ClosingLimits(), added, removed));
+  EXPECT_EQ(added, 1u);
+  EXPECT_EQ(removed, 3u);
+  EXPECT_EQ(mesh.in_mesh[sail.below[0]], 1) << "the tetrahedron's fourth face";
+  expectSphereWithoutStray(sail);
+}
+
+TEST(WebRepair, SailOverTwoFacesLeavesForACapOfItsRim)
+{
+  SphereWithSail sail(0.6, true);
+  HullMesh& mesh = sail.mesh;
+  ASSERT_EQ(sail.below.size(), 2u);
+  ASSERT_TRUE(mesh.topology().watertight);
+  std::size_t added = 0, removed = 0;
+  EXPECT_TRUE(leaveOutTheStray(sail, pcl_ufm::ClosingLimits(), added, removed));
+  EXPECT_EQ(added, 2u) << "two triangles over the quadrilateral";
+  EXPECT_EQ(removed, 4u);
+  expectSphereWithoutStray(sail);
+}
+
+TEST(WebRepair, SailTipStaysWhereNoAllowedFillCloses)
+{
+  // Nothing allowed: neither the cap nor a region fill exists, and the mesh is kept.
+  SphereWithSail sail(0.6, true);
+  HullMesh& mesh = sail.mesh;
+  const auto before = mesh.in_mesh;
+  pcl_ufm::ClosingLimits limits;
+  limits.allowed_triangle = [](std::uint32_t) { return false; };
+  std::size_t added = 0, removed = 0;
+  EXPECT_FALSE(leaveOutTheStray(sail, limits, added, removed));
+  EXPECT_EQ(mesh.in_mesh, before);
+  EXPECT_EQ(added, 0u);
+  EXPECT_EQ(removed, 0u);
+  // Allowed, it leaves; once on no triangle, it has no fan to leave.
+  EXPECT_TRUE(leaveOutTheStray(sail, pcl_ufm::ClosingLimits(), added, removed));
+  EXPECT_FALSE(leaveOutTheStray(sail, pcl_ufm::ClosingLimits(), added, removed));
 }
 
 TEST(WebRepair, SailToAFarPointStaysWhereNoLocalFillExists)
