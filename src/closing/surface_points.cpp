@@ -142,6 +142,26 @@ isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
   return isOneCycle(link.data(), link.size(), ends.data());
 }
 
+std::vector<std::uint32_t>
+cycleOrder(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link)
+{
+  std::vector<std::uint32_t> ends;
+  if (!isOneCycle(link, ends))
+    return {};
+  // One cycle: from each node the walk goes on by its other edge.
+  std::vector<std::uint32_t> order{link[0].first};
+  std::size_t edge = 0;
+  for (std::uint32_t node = link[0].second; node != order[0];) {
+    order.push_back(node);
+    std::size_t next = 0;
+    while (next == edge || (link[next].first != node && link[next].second != node))
+      ++next;
+    edge = next;
+    node = link[next].first == node ? link[next].second : link[next].first;
+  }
+  return order;
+}
+
 bool
 isClosedDisc(const TriangleTable& table,
              const std::vector<std::uint8_t>& in_mesh,

@@ -19,6 +19,12 @@ bool
 isOneCycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
            std::vector<std::uint32_t>& ends);
 
+/** The nodes of \a link in order along it where its edges form one simple cycle
+ * (isOneCycle), starting at the first edge's first node; empty where they do not: the
+ * rim of a closed fan, in order around its point. */
+std::vector<std::uint32_t>
+cycleOrder(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link);
+
 /** Whether the mesh triangles at v form exactly one closed fan. */
 bool
 isClosedDisc(const TriangleTable& table,

@@ -124,4 +124,18 @@ TEST(SurfacePoints, HullIsClosedACorePieceIsSmallTheRestIsOpen)
   }
 }
 
+TEST(SurfacePoints, CycleOrderWalksOneCycleAndRefusesTheRest)
+{
+  using Link = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+  // A fan of five triangles, its link edges out of order and some reversed.
+  const Link fan{{7, 3}, {5, 9}, {1, 7}, {9, 1}, {3, 5}};
+  EXPECT_EQ(pcl_ufm::cycleOrder(fan), (std::vector<std::uint32_t>{7, 3, 5, 9, 1}));
+  // Two cycles (a pinched point), an open path and a lone edge: no order.
+  EXPECT_TRUE(pcl_ufm::cycleOrder(Link{{1, 2}, {2, 3}, {3, 1}, {4, 5}, {5, 6}, {6, 4}})
+                  .empty());
+  EXPECT_TRUE(pcl_ufm::cycleOrder(Link{{1, 2}, {2, 3}, {3, 4}}).empty());
+  EXPECT_TRUE(pcl_ufm::cycleOrder(Link{{1, 2}}).empty());
+  EXPECT_TRUE(pcl_ufm::cycleOrder(Link{}).empty());
+}
+
 } // namespace

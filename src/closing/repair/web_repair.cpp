@@ -117,38 +117,6 @@ isSailTip(const TriangleTable& table,
   return any && all;
 }
 
-/** The rim of v's fan, in order around it: empty unless v's mesh triangles form one
- * closed fan. */
-std::vector<std::uint32_t>
-fanRim(const TriangleTable& table,
-       const std::vector<std::uint8_t>& in_mesh,
-       std::uint32_t v)
-{
-  if (!isClosedDisc(table, in_mesh, v))
-    return {};
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> sides;
-  forEachMeshTriangleAt(
-      table, in_mesh, v, [&](std::uint32_t, std::uint32_t a, std::uint32_t b) {
-        sides.emplace_back(a, b);
-      });
-  // One closed fan: every rim point ends two sides, and the sides make one cycle.
-  std::vector<std::uint32_t> rim{sides[0].first};
-  std::vector<std::uint8_t> used(sides.size(), 0);
-  used[0] = 1;
-  for (std::uint32_t at = sides[0].second; at != rim[0];) {
-    rim.push_back(at);
-    std::size_t i = 0;
-    while (i < sides.size() &&
-           (used[i] || (sides[i].first != at && sides[i].second != at)))
-      ++i;
-    if (i == sides.size())
-      return {};
-    used[i] = 1;
-    at = sides[i].first == at ? sides[i].second : sides[i].first;
-  }
-  return rim;
-}
-
 /** The second try of repairWebs for the regions without a fill that hold strays:
  * isolated points, or the tips of sails (isSailTip: points that only webs put on the
  * surface, between the layers of overlapping scans, say). Those points' triangles
@@ -232,14 +200,16 @@ leaveOutSailTip(const TriangleTable& table,
                 std::size_t& added,
                 std::size_t& removed)
 {
-  const std::vector<std::uint32_t> rim = fanRim(table, in_mesh, v);
+  std::vector<std::uint32_t> fan;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  forEachMeshTriangleAt(
+      table, in_mesh, v, [&](std::uint32_t t, std::uint32_t a, std::uint32_t b) {
+        fan.push_back(t);
+        link.emplace_back(a, b);
+      });
+  const std::vector<std::uint32_t> rim = cycleOrder(link);
   if (rim.empty())
     return false;
-  std::vector<std::uint32_t> fan;
-  forEachMeshTriangleAt(
-      table, in_mesh, v, [&](std::uint32_t t, std::uint32_t, std::uint32_t) {
-        fan.push_back(t);
-      });
   for (const std::uint32_t t : fan)
     in_mesh[t] = 0;
   std::vector<std::uint32_t> cap;

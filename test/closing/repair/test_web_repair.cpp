@@ -206,19 +206,24 @@ struct SphereWithSail {
     // The rim of the sail: the face's corners, or the quadrilateral of the two faces.
     std::vector<std::uint32_t> rim{c[0], c[1], c[2]};
     if (two_faces) {
-      for (std::size_t t = 0; t < mesh.in_mesh.size() && below.size() < 2; ++t) {
-        const std::uint32_t* d = &mesh.table.corners[3 * t];
-        int shared = 0;
-        std::uint32_t other = 0;
-        for (int k = 0; k < 3; ++k) {
-          const bool on = d[k] == c[0] || d[k] == c[1];
-          shared += on ? 1 : 0;
-          other = on || d[k] == c[2] ? other : d[k];
-        }
-        if (mesh.in_mesh[t] && long(t) != highest_face && shared == 2 &&
-            other != c[2]) {
-          below.push_back(long(t));
-          rim = {c[0], other, c[1], c[2]};
+      // The mesh face across the face's edge c[0] c[1].
+      for (int j = 0; j < 3; ++j) {
+        const std::uint32_t e = mesh.table.triangle_edges[3 * highest_face + j];
+        const std::uint32_t* ends = &mesh.table.edge_vertices[2 * e];
+        const bool across = (ends[0] == c[0] && ends[1] == c[1]) ||
+                            (ends[0] == c[1] && ends[1] == c[0]);
+        if (!across)
+          continue;
+        for (std::uint32_t i = mesh.table.edge_offsets[e];
+             i < mesh.table.edge_offsets[e + 1];
+             ++i) {
+          const std::uint32_t t = mesh.table.edge_triangles[i];
+          if (mesh.in_mesh[t] && long(t) != highest_face) {
+            std::uint32_t a, b;
+            mesh.table.otherCorners(t, c[0], a, b);
+            below.push_back(long(t));
+            rim = {c[0], a == c[1] ? b : a, c[1], c[2]};
+          }
         }
       }
       EXPECT_EQ(below.size(), 2u);
