@@ -7,7 +7,7 @@ target_compile_options(pcl_ufm_shapes PRIVATE ${PCL_UFM_WARNINGS})
 target_link_libraries(pcl_ufm_shapes PUBLIC pcl_common)
 
 # Support of the samples (and of the tests of the samples): point and mesh files, the
-# shared options and report, the rasterizer.
+# shared options and report, the rasterizer, the pipeline's outlier filter (pcl_filters).
 # libpng writes the renderer's pictures (libpng-dev).
 find_package(PNG REQUIRED)
 
@@ -25,7 +25,8 @@ add_library(pcl_ufm_sample_support STATIC
   support/software_renderer.cpp)
 target_include_directories(pcl_ufm_sample_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pcl_ufm_sample_support PRIVATE ${PCL_UFM_WARNINGS})
-target_link_libraries(pcl_ufm_sample_support PUBLIC pcl_ufm pcl_ufm_shapes pcl_io PRIVATE PNG::PNG)
+target_link_libraries(pcl_ufm_sample_support
+  PUBLIC pcl_ufm pcl_ufm_shapes pcl_io pcl_filters PRIVATE PNG::PNG)
 
 add_executable(ufm_reconstruct ufm_reconstruct.cpp)
 target_compile_options(ufm_reconstruct PRIVATE ${PCL_UFM_WARNINGS})
@@ -51,7 +52,7 @@ set_target_properties(ufm_mesh_quality PROPERTIES
 # A PCL pipeline: outlier removal, reconstruction, optional smoothing (issue 6).
 add_executable(ufm_pipeline ufm_pipeline.cpp)
 target_compile_options(ufm_pipeline PRIVATE ${PCL_UFM_WARNINGS})
-target_link_libraries(ufm_pipeline PRIVATE pcl_ufm pcl_ufm_sample_support pcl_filters)
+target_link_libraries(ufm_pipeline PRIVATE pcl_ufm pcl_ufm_sample_support)
 install(TARGETS ufm_pipeline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(ufm_pipeline PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

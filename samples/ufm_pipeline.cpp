@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // ufm_pipeline INPUT OUTPUT [options]: a PCL pipeline from a raw scan to a mesh file:
-// load, statistical outlier removal, UmbrellaFacetMatching, optional smoothing, save,
-// report.
+// load, outlier removal, UmbrellaFacetMatching, optional smoothing, save, report.
+#include "support/local_density_outlier_removal.h"
 #include "support/mesh_io.h"
 #include "support/mesh_smoothing.h"
 #include "support/point_cloud_io.h"
@@ -26,18 +26,23 @@ printHelp(const char* program)
 {
   std::printf(
       "Usage: %s INPUT OUTPUT [options]\n"
-      "A raw scan to a watertight mesh: statistical outlier removal (the paper "
-      "assumes\n"
-      "outliers removed, noise kept), enhanced Umbrella Facet Matching, optional\n"
-      "smoothing, then the mesh file and a report.\n"
+      "A raw scan to a watertight mesh: outlier removal (the paper assumes outliers\n"
+      "removed, noise kept), enhanced Umbrella Facet Matching, optional smoothing,\n"
+      "then the mesh file and a report.\n"
       "  INPUT   .pcd, .ply (ascii/binary, float/double), .xyz/.txt, .obj (v lines)\n"
       "  OUTPUT  .ply (binary), .obj, .vtk, .stl or .off, by extension\n"
-      "Outlier removal (pcl::StatisticalOutlierRemoval):\n"
-      "  -sor 0|1            1: remove outliers first (default 1)\n"
+      "Outlier removal:\n"
+      "  -outliers local|statistical|none\n"
+      "                      local (default): a point is an outlier when its mean\n"
+      "                      distance to its neighbours is over -density_ratio times\n"
+      "                      its neighbours' median one (sparse surface stays);\n"
+      "                      statistical: pcl::StatisticalOutlierRemoval, beyond\n"
+      "                      -std_dev standard deviations of the whole cloud's mean\n"
+      "                      distance; none: every point is kept\n"
       "  -mean_k K           neighbours whose mean distance is tested, K >= 1\n"
       "                      (default 16)\n"
-      "  -std_dev F          a point is an outlier beyond F standard deviations of\n"
-      "                      the mean distance, F > 0 (default 2)\n"
+      "  -density_ratio F    local: the ratio, F > 1 (default 2)\n"
+      "  -std_dev F          statistical: the deviations, F > 0 (default 2)\n"
       "Smoothing (moves the vertices: the mesh no longer interpolates the points):\n"
       "  -smooth N           N Taubin lambda|mu umbrella passes, boundary vertices\n"
       "                      fixed, triangles unchanged (default 0: off)\n"
@@ -56,9 +61,12 @@ printHelp(const char* program)
       pcl_ufm::samples::reconstructionOptionsHelp());
 }
 
+enum class OutlierFilter { local, statistical, none };
+
 struct PipelineOptions {
-  bool remove_outliers = true;
+  OutlierFilter outliers = OutlierFilter::local;
   int mean_k = 16;
+  double density_ratio = 2.0;
   double std_dev = 2.0;
   int smoothing_passes = 0;
   bool with_geometry = true;
@@ -152,21 +160,32 @@ main(int argc, char** argv)
   const std::string input_path = argv[1];
   const std::string output_path = argv[2];
 
+  if (pcl::console::find_argument(argc, argv, "-sor") >= 0) {
+    std::fprintf(stderr,
+                 "error: -sor is replaced by -outliers (-sor 0 is -outliers none, -sor "
+                 "1 is -outliers statistical; see -h)\n");
+    return 1;
+  }
   PipelineOptions options;
-  int sor = 1, quality = 1;
-  pcl::console::parse_argument(argc, argv, "-sor", sor);
+  int quality = 1;
+  std::string outliers = "local";
+  pcl::console::parse_argument(argc, argv, "-outliers", outliers);
   pcl::console::parse_argument(argc, argv, "-mean_k", options.mean_k);
+  pcl::console::parse_argument(argc, argv, "-density_ratio", options.density_ratio);
   pcl::console::parse_argument(argc, argv, "-std_dev", options.std_dev);
   pcl::console::parse_argument(argc, argv, "-smooth", options.smoothing_passes);
   pcl::console::parse_argument(argc, argv, "-quality", quality);
   options.ascii = pcl::console::find_switch(argc, argv, "-ascii");
   if (!pcl_ufm::samples::parseReconstructionOptions(argc, argv, options.parameters) ||
-      (sor != 0 && sor != 1) || options.mean_k < 1 || !(options.std_dev > 0.0) ||
+      (outliers != "local" && outliers != "statistical" && outliers != "none") ||
+      options.mean_k < 1 || !(options.density_ratio > 1.0) || !(options.std_dev > 0.0) ||
       options.smoothing_passes < 0 || (quality != 0 && quality != 1)) {
     std::fprintf(stderr, "error: bad option value (see -h)\n");
     return 1;
   }
-  options.remove_outliers = sor == 1;
+  options.outliers = outliers == "local"         ? OutlierFilter::local
+                     : outliers == "statistical" ? OutlierFilter::statistical
+                                                 : OutlierFilter::none;
   options.with_geometry = quality == 1;
   // Fail before the work when the output cannot be written in this format.
   const std::string extension = pcl_ufm::samples::fileExtension(output_path);
@@ -197,7 +216,14 @@ main(int argc, char** argv)
   timer.tic();
   pcl::PointCloud<pcl::PointXYZRGBNormal>::Ptr cleaned(
       new pcl::PointCloud<pcl::PointXYZRGBNormal>);
-  if (options.remove_outliers) {
+  if (options.outliers == OutlierFilter::local) {
+    pcl_ufm::samples::LocalDensityOutlierRemoval<pcl::PointXYZRGBNormal> outliers;
+    outliers.setInputCloud(scan);
+    outliers.setMeanK(options.mean_k);
+    outliers.setDensityRatioThresh(options.density_ratio);
+    outliers.filter(*cleaned);
+  }
+  else if (options.outliers == OutlierFilter::statistical) {
     pcl::StatisticalOutlierRemoval<pcl::PointXYZRGBNormal> outliers;
     outliers.setInputCloud(scan);
     outliers.setMeanK(options.mean_k);

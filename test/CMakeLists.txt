@@ -41,6 +41,7 @@ set(PCL_UFM_TESTS
   api/test_point_status
   samples/test_shared_data
   samples/test_formats
+  samples/test_local_density_outlier_removal
   samples/test_render)
 foreach(path ${PCL_UFM_TESTS})
   get_filename_component(name ${path} NAME)

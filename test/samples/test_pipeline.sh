@@ -48,14 +48,27 @@ check "smoothing keeps it watertight" grep -qx "watertight: yes" smooth.txt
 check "smoothing moves vertices off the points" \
   test "$("$UFM_MESH_QUALITY" sphere.xyz smooth.obj | sed -n 's/^point-to-mesh distance max: //p')" != 0
 
-"$UFM_PIPELINE" scan.xyz nosor.ply -sor 0 -quality 0 > nosor.txt 2>&1
-check "-sor 0 keeps every point" grep -qx "outliers removed: 0" nosor.txt
+"$UFM_PIPELINE" scan.xyz nosor.ply -outliers none -quality 0 > nosor.txt 2>&1
+check "-outliers none keeps every point" grep -qx "outliers removed: 0" nosor.txt
+"$UFM_PIPELINE" scan.xyz statistical.ply -outliers statistical -quality 0 > statistical.txt 2>&1
+check "-outliers statistical exits 0" test $? -eq 0
+removed=$(value "outliers removed" statistical.txt)
+check "-outliers statistical removes outliers (got '$removed')" test "${removed:-0}" -gt 0
+check "-outliers statistical: watertight" grep -qx "watertight: yes" statistical.txt
+"$UFM_PIPELINE" scan.xyz out.ply -outliers some > /dev/null 2>&1
+check "bad -outliers exits 1" test $? -eq 1
+"$UFM_PIPELINE" scan.xyz out.ply -density_ratio 1 > /dev/null 2>&1
+check "bad -density_ratio exits 1" test $? -eq 1
+"$UFM_PIPELINE" scan.xyz out.ply -sor 0 > /dev/null 2> sor.txt
+check "the old -sor exits 1" test $? -eq 1
+check "the old -sor names its replacement" grep -q -- "-outliers none" sor.txt
 "$UFM_PIPELINE" scan.xyz out.ply -mean_k 0 > /dev/null 2>&1
 check "bad -mean_k exits 1" test $? -eq 1
 "$UFM_PIPELINE" missing.xyz out.ply > /dev/null 2> err.txt
 check "missing input exits 1" test $? -eq 1
 "$UFM_PIPELINE" -h > help.txt
 check "-h documents -std_dev" grep -q "std_dev" help.txt
+check "-h documents -density_ratio" grep -q "density_ratio" help.txt
 
 echo "$failures failed"
 test "$failures" -eq 0
@@ -69,7 +82,7 @@ if [ ! -f "$scan" ]; then echo "shared data absent ($data): real scan skipped"; 
 check "rocker arm: exits 0" test $? -eq 0
 check "rocker arm: 10044 input points" grep -qx "input points: 10044" rocker.txt
 check "rocker arm: watertight" grep -qx "watertight: yes" rocker.txt
-"$UFM_PIPELINE" "$scan" rocker_all.ply -sor 0 -quality 0 > rocker_all.txt 2>&1
+"$UFM_PIPELINE" "$scan" rocker_all.ply -outliers none -quality 0 > rocker_all.txt 2>&1
 check "rocker arm without outlier removal: genus 1" grep -qx "genus: 1" rocker_all.txt
 check "rocker arm without outlier removal: watertight" \
   grep -qx "watertight: yes" rocker_all.txt
