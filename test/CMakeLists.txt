@@ -27,6 +27,7 @@ set(PCL_UFM_TESTS
   closing/exact/test_patch_topology
   closing/repair/test_pinch_repair
   closing/repair/test_hole_capping
+  closing/repair/test_polygon_cap
   closing/repair/test_web_repair
   mesh/test_mesh_topology
   mesh/test_mesh_quality

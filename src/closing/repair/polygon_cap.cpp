@@ -47,7 +47,8 @@ double
 bestCap(const TriangleTable& table,
         const std::vector<std::uint8_t>& in_mesh,
         const std::vector<std::uint32_t>& cycle,
-        std::vector<std::uint32_t>& cap)
+        std::vector<std::uint32_t>& cap,
+        const std::function<bool(std::uint32_t)>& allowed)
 {
   const std::size_t m = cycle.size();
   if (m < 3 || m > kLongestCappedCycle)
@@ -78,7 +79,8 @@ bestCap(const TriangleTable& table,
         if (!(below < cost[i * m + j]) || !sideOk(i, k) || !sideOk(k, j))
           continue;
         const std::uint32_t t = findTriangle(table, cycle[i], cycle[k], cycle[j]);
-        if (t == kNoCell || in_mesh[t] || !std::isfinite(table.size[t]))
+        if (t == kNoCell || in_mesh[t] || !std::isfinite(table.size[t]) ||
+            (allowed && !allowed(t)))
           continue;
         const double size = table.size[t];
         if (below + size * size < cost[i * m + j]) {

@@ -4,6 +4,7 @@
 #include "delaunay/triangle_table.h"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -36,11 +37,12 @@ isMeshEdge(const TriangleTable& table,
  * one contiguous run of triangles. The cost is the sum of the squared sizes
  * (TriangleTable::size); the triangles are appended to \a cap. kInfeasible (nothing
  * appended) when there is no such cap or the cycle is longer than kLongestCappedCycle.
- */
+ * With \a allowed, only the triangles it accepts are candidates. */
 double
 bestCap(const TriangleTable& table,
         const std::vector<std::uint8_t>& in_mesh,
         const std::vector<std::uint32_t>& cycle,
-        std::vector<std::uint32_t>& cap);
+        std::vector<std::uint32_t>& cap,
+        const std::function<bool(std::uint32_t)>& allowed = {});
 
 } // namespace pcl_ufm

@@ -213,10 +213,7 @@ leaveOutSailTip(const TriangleTable& table,
   for (const std::uint32_t t : fan)
     in_mesh[t] = 0;
   std::vector<std::uint32_t> cap;
-  bool capped = bestCap(table, in_mesh, rim, cap) < kInfeasible;
-  for (std::size_t i = 0; i < cap.size() && capped; ++i)
-    capped = !limits.allowed_triangle || limits.allowed_triangle(cap[i]);
-  if (capped) {
+  if (bestCap(table, in_mesh, rim, cap, limits.allowed_triangle) < kInfeasible) {
     for (const std::uint32_t t : cap)
       in_mesh[t] = 1;
     added += cap.size();
