@@ -178,8 +178,9 @@ main(int argc, char** argv)
   options.ascii = pcl::console::find_switch(argc, argv, "-ascii");
   if (!pcl_ufm::samples::parseReconstructionOptions(argc, argv, options.parameters) ||
       (outliers != "local" && outliers != "statistical" && outliers != "none") ||
-      options.mean_k < 1 || !(options.density_ratio > 1.0) || !(options.std_dev > 0.0) ||
-      options.smoothing_passes < 0 || (quality != 0 && quality != 1)) {
+      options.mean_k < 1 || !(options.density_ratio > 1.0) ||
+      !(options.std_dev > 0.0) || options.smoothing_passes < 0 ||
+      (quality != 0 && quality != 1)) {
     std::fprintf(stderr, "error: bad option value (see -h)\n");
     return 1;
   }

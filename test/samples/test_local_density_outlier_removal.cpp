@@ -4,10 +4,10 @@
 // (negative, removed indices, indices, non-finite points, small clouds).
 #include "support/local_density_outlier_removal.h"
 
-#include <gtest/gtest.h>
-
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>

@@ -17,8 +17,10 @@ namespace {
 pcl_ufm::TriangleTable
 tetrahedronBetweenTwoApexes()
 {
-  return pcl_ufm::test::delaunayTable({0.0, 0.0, 0.0,  1.0, 0.0, 0.3,  1.0, 1.0, 0.0,
-                                       0.0, 1.0, 0.3,  0.5, 0.5, 2.0,  0.5, 0.5, -2.0});
+  // clang-format off
+  return pcl_ufm::test::delaunayTable({0.0, 0.0, 0.0,   1.0, 0.0, 0.3,   1.0, 1.0, 0.0,
+                                       0.0, 1.0, 0.3,   0.5, 0.5, 2.0,   0.5, 0.5, -2.0});
+  // clang-format on
 }
 
 TEST(PolygonCap, TheFilterLeavesTheOtherDiagonalsCap)
@@ -26,27 +28,29 @@ TEST(PolygonCap, TheFilterLeavesTheOtherDiagonalsCap)
   const pcl_ufm::TriangleTable table = tetrahedronBetweenTwoApexes();
   const std::vector<std::uint8_t> in_mesh(table.triangleCount(), 0);
   const std::vector<std::uint32_t> cycle{0, 1, 2, 3};
-  for (const auto& face : {std::array<std::uint32_t, 3>{0, 1, 2}, {0, 2, 3}, {0, 1, 3},
-                           {1, 2, 3}})
+  for (const auto& face :
+       {std::array<std::uint32_t, 3>{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}})
     ASSERT_GE(pcl_ufm::test::findTriangle(table, face[0], face[1], face[2]), 0);
 
   std::vector<std::uint32_t> best;
   const double cost = pcl_ufm::bestCap(table, in_mesh, cycle, best);
   ASSERT_LT(cost, pcl_ufm::kInfeasible);
   ASSERT_EQ(best.size(), 2u);
-  // Any filter that accepts everything changes nothing.
+  // A filter that accepts everything changes nothing.
   std::vector<std::uint32_t> same;
-  EXPECT_EQ(pcl_ufm::bestCap(
-                table, in_mesh, cycle, same, [](std::uint32_t) { return true; }),
-            cost);
+  EXPECT_EQ(
+      pcl_ufm::bestCap(table, in_mesh, cycle, same, [](std::uint32_t) { return true; }),
+      cost);
   EXPECT_EQ(same, best);
 
   // Without the best cap's first triangle: the cap on the other diagonal, which costs
   // more, and holds neither of the best cap's triangles.
   const std::uint32_t rejected = best[0];
   std::vector<std::uint32_t> other;
-  const double other_cost = pcl_ufm::bestCap(
-      table, in_mesh, cycle, other, [rejected](std::uint32_t t) { return t != rejected; });
+  const double other_cost =
+      pcl_ufm::bestCap(table, in_mesh, cycle, other, [rejected](std::uint32_t t) {
+        return t != rejected;
+      });
   ASSERT_LT(other_cost, pcl_ufm::kInfeasible);
   EXPECT_GE(other_cost, cost);
   ASSERT_EQ(other.size(), 2u);
