@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace pcl_ufm {
@@ -83,7 +84,8 @@ class LocalDensityOutlierRemoval : public pcl::FilterIndices<PointT> {
     indices.clear();
     removed_indices_->clear();
     if (mean_k_ < 1 || !(ratio_ > 0.0)) {
-      PCL_ERROR("[pcl::%s::applyFilter] mean k %d and ratio %g must be positive.\n",
+      PCL_ERROR("[pcl_ufm::samples::%s::applyFilter] mean k %d and ratio %g must be "
+                "positive: no point is kept.\n",
                 getClassName().c_str(),
                 mean_k_,
                 ratio_);
