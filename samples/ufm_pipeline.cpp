@@ -63,6 +63,21 @@ printHelp(const char* program)
 
 enum class OutlierFilter { local, statistical, none };
 
+/** The filter that -outliers \a name names; false for an unknown name. */
+bool
+parseOutlierFilter(const std::string& name, OutlierFilter& filter)
+{
+  if (name == "local")
+    filter = OutlierFilter::local;
+  else if (name == "statistical")
+    filter = OutlierFilter::statistical;
+  else if (name == "none")
+    filter = OutlierFilter::none;
+  else
+    return false;
+  return true;
+}
+
 struct PipelineOptions {
   OutlierFilter outliers = OutlierFilter::local;
   int mean_k = 16;
@@ -177,16 +192,12 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-quality", quality);
   options.ascii = pcl::console::find_switch(argc, argv, "-ascii");
   if (!pcl_ufm::samples::parseReconstructionOptions(argc, argv, options.parameters) ||
-      (outliers != "local" && outliers != "statistical" && outliers != "none") ||
-      options.mean_k < 1 || !(options.density_ratio > 1.0) ||
-      !(options.std_dev > 0.0) || options.smoothing_passes < 0 ||
-      (quality != 0 && quality != 1)) {
+      !parseOutlierFilter(outliers, options.outliers) || options.mean_k < 1 ||
+      !(options.density_ratio > 1.0) || !(options.std_dev > 0.0) ||
+      options.smoothing_passes < 0 || (quality != 0 && quality != 1)) {
     std::fprintf(stderr, "error: bad option value (see -h)\n");
     return 1;
   }
-  options.outliers = outliers == "local"         ? OutlierFilter::local
-                     : outliers == "statistical" ? OutlierFilter::statistical
-                                                 : OutlierFilter::none;
   options.with_geometry = quality == 1;
   // Fail before the work when the output cannot be written in this format.
   const std::string extension = pcl_ufm::samples::fileExtension(output_path);

@@ -102,14 +102,15 @@ class LocalDensityOutlierRemoval : public pcl::FilterIndices<PointT> {
       }
     }
     const std::size_t n = finite->size();
-    std::vector<float> mean_distance(n, 0.0f);
-    std::vector<pcl::index_t> neighbours; // k per finite point, -1 where fewer
+    // Each finite point's figure and its k neighbours (by position among the finite
+    // points). The tree holds n >= k + 1 points, so every query finds k + 1.
     const int k = n > 1 ? static_cast<int>(std::min<std::size_t>(mean_k_, n - 1)) : 0;
+    std::vector<float> mean_distance(n, 0.0f);
+    std::vector<int> neighbours(n * k);
     if (k > 0) {
       // Sorted results, so that the same cloud gives the same neighbours.
       pcl::search::KdTree<PointT> tree(true);
       tree.setInputCloud(input_, finite);
-      neighbours.assign(n * k, -1);
       pcl::Indices found;
       std::vector<float> squared;
       for (std::size_t a = 0; a < n; ++a) {
@@ -121,23 +122,19 @@ class LocalDensityOutlierRemoval : public pcl::FilterIndices<PointT> {
           if (found[j] == self)
             continue; // the query point (a duplicate of it counts, at distance 0)
           sum += std::sqrt(static_cast<double>(squared[j]));
-          neighbours[a * k + taken++] = found[j];
+          neighbours[a * k + taken++] = position[found[j]];
         }
-        mean_distance[a] = taken > 0 ? static_cast<float>(sum / taken) : 0.0f;
+        mean_distance[a] = static_cast<float>(sum / k);
       }
     }
     std::vector<bool> outlier(n, false);
-    std::vector<float> around;
+    std::vector<float> around(k);
     for (std::size_t a = 0; a < n && k > 0; ++a) {
-      around.clear();
       for (int j = 0; j < k; ++j)
-        if (neighbours[a * k + j] >= 0)
-          around.push_back(mean_distance[position[neighbours[a * k + j]]]);
-      if (around.empty())
-        continue;
-      const std::size_t middle = around.size() / 2;
-      std::nth_element(around.begin(), around.begin() + middle, around.end());
-      outlier[a] = mean_distance[a] > ratio_ * around[middle];
+        around[j] = mean_distance[neighbours[a * k + j]];
+      const auto middle = around.begin() + k / 2;
+      std::nth_element(around.begin(), middle, around.end());
+      outlier[a] = mean_distance[a] > ratio_ * *middle;
     }
 
     indices.reserve(n);
