@@ -41,18 +41,35 @@ class DetourSearch {
   {}
 
   /** Whether a path of mesh edges that are not long joins \a from to \a to within
-   * \a limit. */
+   * \a limit. A* search: a point is taken by its distance from \a from plus its
+   * straight distance to \a to, which no path beats, and a point whose sum exceeds
+   * the limit is never reached. So the search covers an ellipse around the two ends
+   * instead of a disc of the limit around one (a quarter of the points: a long web's
+   * search spans much of the mesh), with the same answer. */
   bool
   joins(std::uint32_t from, std::uint32_t to, double limit)
   {
-    using Entry = std::pair<double, std::uint32_t>;
+    struct Entry {
+      double estimate; // of the whole path through the point
+      double d;        // from \a from to the point
+      std::uint32_t v;
+      bool
+      operator>(const Entry& other) const
+      {
+        return estimate != other.estimate ? estimate > other.estimate
+                                          : (d != other.d ? d > other.d : v > other.v);
+      }
+    };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
     const auto reach = [&](std::uint32_t v, double d) {
       if (d < distance_[v]) {
+        const double estimate = d + distance(xyz_, v, to);
+        if (!(estimate <= limit))
+          return;
         if (distance_[v] == std::numeric_limits<double>::infinity())
           touched_.push_back(v);
         distance_[v] = d;
-        queue.push({d, v});
+        queue.push({estimate, d, v});
       }
     };
     reach(from, 0.0);
@@ -60,11 +77,11 @@ class DetourSearch {
     while (!queue.empty() && !found) {
       // Plain variables, not a structured binding: the lambda below captures them,
       // which C++17 allows only for variables.
-      const double d = queue.top().first;
-      const std::uint32_t v = queue.top().second;
+      const double d = queue.top().d;
+      const std::uint32_t v = queue.top().v;
       queue.pop();
       if (d > distance_[v])
-        continue;
+        continue; // reached again on a shorter path since
       if (v == to) {
         found = true;
         break;
