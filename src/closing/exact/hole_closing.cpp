@@ -20,6 +20,11 @@ constexpr std::uint32_t kNone = 0xffffffffu;
  * a step along the surface, not across the volume. */
 constexpr float kNearSizeFactor = 4.0f;
 
+/** The work of a SAT round beyond its pass over the free triangles (the cuts, reading
+ * the solution), in SatWork's unit: on a region of 58 free triangles a round takes
+ * about as long as a pass over 7,000. */
+constexpr std::size_t kSatRoundWork = 10000;
+
 /** One region as an exact problem, solved by backtracking. */
 class RegionSolver {
  public:
@@ -90,7 +95,10 @@ class RegionSolver {
   solveBySat()
   {
     // Out of budget: no instance to build.
-    if (sat_rounds_used_ >= limits_.sat_total_rounds || sat_conflicts_left_ == 0)
+    SatWork* const shared = limits_.shared_sat_work;
+    if (shared != nullptr
+            ? shared->left < free_.size() + kSatRoundWork
+            : sat_rounds_used_ >= limits_.sat_total_rounds || sat_conflicts_left_ == 0)
       return false;
     CaDiCaL::Solver solver;
     solver.set("quiet", 1); // its progress messages go to stdout otherwise
@@ -176,20 +184,39 @@ class RegionSolver {
     LearnedClauseCounter learned;
     solver.connect_learner(&learned);
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
-      // The closing's budget is charged the round's full limit whatever it used, the
-      // region's the clauses learnt: both depend on nothing but the input, so the
-      // result stays deterministic.
-      const std::size_t round_limit =
-          std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      // The closing's budget is charged the round's full limit whatever it used, a
+      // shared one (SatWork) what it did, the region's the clauses learnt: all depend
+      // on nothing but the input, so the result stays deterministic.
       const std::size_t region_left =
           region_conflicts - std::min(learned.count, region_conflicts);
-      const std::size_t conflicts = std::min(round_limit, region_left);
-      if (sat_rounds_used_ >= limits_.sat_total_rounds || conflicts == 0)
+      const std::size_t pass = free_.size() + kSatRoundWork;
+      std::size_t budget_left = 0; // in conflicts
+      if (shared != nullptr) {
+        if (shared->left < pass)
+          return false;
+        budget_left = (shared->left - pass) / std::max<std::size_t>(free_.size(), 1);
+      }
+      else {
+        if (sat_rounds_used_ >= limits_.sat_total_rounds)
+          return false;
+        budget_left = sat_conflicts_left_;
+      }
+      const std::size_t conflicts =
+          std::min({limits_.sat_conflicts, budget_left, region_left});
+      if (conflicts == 0)
         return false;
       solver.limit("conflicts", static_cast<int>(conflicts));
-      ++sat_rounds_used_;
-      sat_conflicts_left_ -= round_limit;
-      if (solver.solve() != 10)
+      const std::size_t learned_before = learned.count;
+      const int status = solver.solve();
+      if (shared != nullptr) {
+        shared->left -= std::min(
+            shared->left, pass + (learned.count - learned_before) * free_.size());
+      }
+      else {
+        ++sat_rounds_used_;
+        sat_conflicts_left_ -= std::min(limits_.sat_conflicts, sat_conflicts_left_);
+      }
+      if (status != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)
         if (decision_[i] != excluded)

@@ -33,6 +33,17 @@ struct ClosingReport {
   std::size_t small_component_points_left = 0; ///< on small components, after
 };
 
+/** A SAT budget in units of work, shared by every closing given it
+ * (ClosingLimits::shared_sat_work): for a stage that closes many regions one call at a
+ * time. A round is charged what it did: a pass over its free triangles (plus a
+ * constant), and as much again per clause learnt (about one per conflict). So many
+ * small regions cost little, and one that does not converge cannot take the budget of
+ * all the others (charged their whole conflict limit, the first region of the dragon's
+ * web repair that did not converge took 199 of its 202 rounds, in 0.7 s). */
+struct SatWork {
+  std::size_t left = 0;
+};
+
 /** Bounds on the exact search, so that closing ends in time linear in the cloud. */
 struct ClosingLimits {
   int growth_steps = 6; ///< rings added to a region without a solution
@@ -68,6 +79,9 @@ struct ClosingLimits {
   std::size_t sat_base_conflicts = 100000;
   std::size_t sat_conflicts_per_point = 100;
   std::size_t sat_total_conflicts = 0;
+  /** Where set, the SAT rounds are charged to it instead (SatWork), and
+   * sat_total_rounds and the conflict budget above are not read. */
+  SatWork* shared_sat_work = nullptr;
   /** The genus a piece of the surface at a region may have (unless it is a whole closed
    * surface): 0, a hole is filled by a disc. The last passes of the closing allow more
    * where a disc was not found (closeSurface). */

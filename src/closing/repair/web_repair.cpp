@@ -381,6 +381,11 @@ repairWebs(const TriangleTable& table,
   const std::vector<std::uint8_t> before = in_mesh;
   ClosingLimits limits;
   limits.allow_closed_pieces = false; // the closed surface stays one piece
+  // One SAT budget for every fill of the repair (a region, its strays, each sail tip),
+  // so that its time is linear in the cloud however many webs there are.
+  SatWork sat_work;
+  sat_work.left = kWebRepairSatBaseWork + kWebRepairSatWorkPerPoint * std::size_t(n);
+  limits.shared_sat_work = &sat_work;
   // A fill may keep or bring in long edges that are no webs on the surface as it was
   // (a lid's, whose ends its rim joins), never a web edge.
   const std::vector<std::uint8_t> surface = in_mesh;

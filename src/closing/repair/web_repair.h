@@ -22,6 +22,11 @@ constexpr double kWebDetourFactor = 3.0;
  * fill of edges that are not long. */
 constexpr int kWebRepairGrowth = 2;
 
+/** The web repair's SAT work (SatWork): kWebRepairSatBaseWork plus
+ * kWebRepairSatWorkPerPoint per point of the cloud. */
+constexpr std::size_t kWebRepairSatBaseWork = 20000000;
+constexpr std::size_t kWebRepairSatWorkPerPoint = 4000;
+
 /** The web edges of the mesh (kWebDetourFactor), ascending edge numbers. The same on
  * any number of threads. */
 std::vector<std::uint32_t>

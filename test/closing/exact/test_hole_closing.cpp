@@ -150,6 +150,55 @@ TEST(HoleClosing, SatSolverKeepsToTheRegionBudget)
   EXPECT_EQ(mesh.in_mesh, holed);
 }
 
+TEST(HoleClosing, SharedSatWorkIsChargedWhatTheRoundsDidAcrossClosings)
+{
+  // A hole of two adjacent fans, every region sent to the SAT solver.
+  MatchedMesh mesh(34);
+  ASSERT_EQ(mesh.matching->matchedCount(), 2000u);
+  mesh.removeTwoAdjacentFans(600);
+  const auto first_holed = mesh.in_mesh;
+  pcl_ufm::ClosingLimits limits;
+  limits.region_triangles = 0;
+  pcl_ufm::SatWork work;
+  limits.shared_sat_work = &work;
+
+  // No work left: no instance is solved, nothing changes, the budget stays at 0.
+  auto report =
+      pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_GE(report.regions, 1u);
+  EXPECT_EQ(report.closed_regions, 0u);
+  EXPECT_EQ(mesh.in_mesh, first_holed);
+  EXPECT_EQ(work.left, 0u);
+
+  // Work enough: the hole closes, and what it cost is gone from the shared budget
+  // (at least one round's constant), far less than the whole.
+  const std::size_t plenty = 1000000000;
+  work.left = plenty;
+  report =
+      pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, report.regions);
+  EXPECT_TRUE(mesh.topology().watertight);
+  const std::size_t first_cost = plenty - work.left;
+  EXPECT_GE(first_cost, 10000u);
+  EXPECT_LT(first_cost, plenty / 100);
+
+  // A second closing with the same limits draws on what the first left: the same
+  // hole again costs the same (the solver is deterministic), charged to the same
+  // budget, and a budget cut to less than one round stops it.
+  mesh.in_mesh = first_holed;
+  report =
+      pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, report.regions);
+  EXPECT_EQ(plenty - work.left, 2 * first_cost);
+  mesh.in_mesh = first_holed;
+  work.left = 9999;
+  report =
+      pcl_ufm::closeHoles(mesh.table, mesh.matching->indices(), mesh.in_mesh, limits);
+  EXPECT_EQ(report.closed_regions, 0u);
+  EXPECT_EQ(mesh.in_mesh, first_holed);
+  EXPECT_EQ(work.left, 9999u);
+}
+
 TEST(HoleClosing, BacktrackingHandsTheRegionToTheSatSolverAfterItsOwnBudget)
 {
   // A hole of two adjacent fans: a few backtracking steps close it.
