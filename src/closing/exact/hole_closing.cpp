@@ -95,10 +95,7 @@ class RegionSolver {
   solveBySat()
   {
     // Out of budget: no instance to build.
-    SatWork* const shared = limits_.shared_sat_work;
-    if (shared != nullptr
-            ? shared->left < free_.size() + kSatRoundWork
-            : sat_rounds_used_ >= limits_.sat_total_rounds || sat_conflicts_left_ == 0)
+    if (satConflictsAllowed() == 0)
       return false;
     CaDiCaL::Solver solver;
     solver.set("quiet", 1); // its progress messages go to stdout otherwise
@@ -184,38 +181,18 @@ class RegionSolver {
     LearnedClauseCounter learned;
     solver.connect_learner(&learned);
     for (std::size_t round = 0; round < limits_.sat_rounds; ++round) {
-      // The closing's budget is charged the round's full limit whatever it used, a
-      // shared one (SatWork) what it did, the region's the clauses learnt: all depend
-      // on nothing but the input, so the result stays deterministic.
+      // The closing's budget is charged by chargeSatRound, the region's the clauses
+      // learnt: both depend on nothing but the input, so the result stays
+      // deterministic.
       const std::size_t region_left =
           region_conflicts - std::min(learned.count, region_conflicts);
-      const std::size_t pass = free_.size() + kSatRoundWork;
-      std::size_t budget_left = 0; // in conflicts
-      if (shared != nullptr) {
-        if (shared->left < pass)
-          return false;
-        budget_left = (shared->left - pass) / std::max<std::size_t>(free_.size(), 1);
-      }
-      else {
-        if (sat_rounds_used_ >= limits_.sat_total_rounds)
-          return false;
-        budget_left = sat_conflicts_left_;
-      }
-      const std::size_t conflicts =
-          std::min({limits_.sat_conflicts, budget_left, region_left});
+      const std::size_t conflicts = std::min(satConflictsAllowed(), region_left);
       if (conflicts == 0)
         return false;
       solver.limit("conflicts", static_cast<int>(conflicts));
       const std::size_t learned_before = learned.count;
       const int status = solver.solve();
-      if (shared != nullptr) {
-        shared->left -= std::min(
-            shared->left, pass + (learned.count - learned_before) * free_.size());
-      }
-      else {
-        ++sat_rounds_used_;
-        sat_conflicts_left_ -= std::min(limits_.sat_conflicts, sat_conflicts_left_);
-      }
+      chargeSatRound(learned.count - learned_before);
       if (status != 10)
         return false; // unsatisfiable, or out of budget
       for (std::uint32_t i = 0; i < free_.size(); ++i)
@@ -234,6 +211,39 @@ class RegionSolver {
       }
     }
     return false;
+  }
+
+  /** Conflicts the closing's budget allows the next SAT round of this region; 0: none.
+   * A shared budget (SatWork) must cover the round's pass over the free triangles and
+   * its conflicts at as much again each; the closing's own allows sat_total_rounds
+   * rounds, each charged its whole conflict limit. */
+  std::size_t
+  satConflictsAllowed() const
+  {
+    const std::size_t free = std::max<std::size_t>(free_.size(), 1);
+    if (const SatWork* shared = limits_.shared_sat_work) {
+      const std::size_t pass = free_.size() + kSatRoundWork;
+      return shared->left < pass
+                 ? 0
+                 : std::min(limits_.sat_conflicts, (shared->left - pass) / free);
+    }
+    return sat_rounds_used_ >= limits_.sat_total_rounds
+               ? 0
+               : std::min(limits_.sat_conflicts, sat_conflicts_left_);
+  }
+
+  /** Charges a SAT round of this region that learnt \a learnt clauses to the closing's
+   * budget (satConflictsAllowed). */
+  void
+  chargeSatRound(std::size_t learnt)
+  {
+    if (SatWork* shared = limits_.shared_sat_work) {
+      shared->left -=
+          std::min(shared->left, free_.size() + kSatRoundWork + learnt * free_.size());
+      return;
+    }
+    ++sat_rounds_used_;
+    sat_conflicts_left_ -= std::min(limits_.sat_conflicts, sat_conflicts_left_);
   }
 
   /** Adds cuts for every point whose chosen triangles form more than one cycle; returns

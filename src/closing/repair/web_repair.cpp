@@ -56,8 +56,7 @@ class DetourSearch {
       bool
       operator>(const Entry& other) const
       {
-        return estimate != other.estimate ? estimate > other.estimate
-                                          : (d != other.d ? d > other.d : v > other.v);
+        return estimate > other.estimate;
       }
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
